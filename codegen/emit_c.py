@@ -1,0 +1,303 @@
+"""C emission: CasADi's own scalar code, and batched structure-of-arrays kernels.
+
+For every function two C entry points are written, with one signature:
+
+``int ss_<name>(const double* const* in, const long* in_sample_stride,
+const long* in_elem_stride, double* out, long out_sample_stride,
+long out_elem_stride, long n)``
+
+* ``ss_<name>`` runs CasADi's instruction list as one loop over samples,
+  every work variable a local double, so gcc vectorises across samples
+  (``#pragma omp simd``; libmvec for sin, cos, atan2). The vector width is
+  chosen at load time with ``target_clones``. Inputs of any layout are
+  gathered in blocks; the kernel itself always reads and writes unit-stride.
+* ``ss_<name>_scalar`` calls the function CasADi generated, once per sample:
+  the reference path the batched kernel is tested against.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+
+BLOCK = 64
+
+_BINARY = {
+    ca.OP_ADD: "({a}+{b})",
+    ca.OP_SUB: "({a}-{b})",
+    ca.OP_MUL: "({a}*{b})",
+    ca.OP_DIV: "({a}/{b})",
+    ca.OP_POW: "pow({a},{b})",
+    ca.OP_CONSTPOW: "pow({a},{b})",
+    ca.OP_ATAN2: "atan2({a},{b})",
+    ca.OP_FMIN: "fmin({a},{b})",
+    ca.OP_FMAX: "fmax({a},{b})",
+    ca.OP_LT: "(double)({a}<{b})",
+    ca.OP_LE: "(double)({a}<={b})",
+    ca.OP_EQ: "(double)({a}=={b})",
+    ca.OP_NE: "(double)({a}!={b})",
+    ca.OP_AND: "(double)({a}&&{b})",
+    ca.OP_OR: "(double)({a}||{b})",
+    ca.OP_IF_ELSE_ZERO: "({a}==0?0.:{b})",
+    ca.OP_COPYSIGN: "copysign({a},{b})",
+    ca.OP_HYPOT: "hypot({a},{b})",
+    ca.OP_FMOD: "fmod({a},{b})",
+}
+_UNARY = {
+    ca.OP_ASSIGN: "{a}",
+    ca.OP_NEG: "(-{a})",
+    ca.OP_SQ: "({a}*{a})",
+    ca.OP_TWICE: "(2.*{a})",
+    ca.OP_INV: "(1./{a})",
+    ca.OP_SQRT: "sqrt({a})",
+    ca.OP_FABS: "fabs({a})",
+    ca.OP_SIGN: "({a}<0?-1.:({a}>0?1.:{a}))",
+    ca.OP_NOT: "(double)(!{a})",
+    ca.OP_SIN: "sin({a})",
+    ca.OP_COS: "cos({a})",
+    ca.OP_TAN: "tan({a})",
+    ca.OP_ASIN: "asin({a})",
+    ca.OP_ACOS: "acos({a})",
+    ca.OP_ATAN: "atan({a})",
+    ca.OP_EXP: "exp({a})",
+    ca.OP_LOG: "log({a})",
+    ca.OP_FLOOR: "floor({a})",
+    ca.OP_CEIL: "ceil({a})",
+    ca.OP_SINH: "sinh({a})",
+    ca.OP_COSH: "cosh({a})",
+    ca.OP_TANH: "tanh({a})",
+    ca.OP_ERF: "erf({a})",
+    ca.OP_LOG1P: "log1p({a})",
+    ca.OP_EXPM1: "expm1({a})",
+}
+#: libm functions declared with SIMD variants (glibc's libmvec provides them).
+SIMD_UNARY = ("sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "sinh", "cosh", "tanh", "erf", "log1p", "expm1")
+SIMD_BINARY = ("atan2", "pow", "hypot")
+
+
+@dataclass(frozen=True)
+class Signature:
+    """The C-visible shape of a generated function."""
+
+    name: str
+    input_blocks: tuple[tuple[str, int], ...]
+    n_out: int
+    n_operations: int
+
+
+def c_double(value: float) -> str:
+    if math.isnan(value):
+        return "NAN"
+    if math.isinf(value):
+        return "INFINITY" if value > 0 else "(-INFINITY)"
+    text = repr(float(value))
+    if "e" not in text and "." not in text and "n" not in text:
+        text += ".0"
+    return text
+
+
+def count_operations(function: ca.Function) -> int:
+    """Arithmetic instructions, inputs, outputs and constants excluded."""
+    skip = {ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_ASSIGN}
+    return sum(1 for k in range(function.n_instructions()) if function.instruction_id(k) not in skip)
+
+
+def kernel_body(function: ca.Function) -> tuple[list[str], int]:
+    """Straight-line C for one sample; inputs ``x<b>[j*ldx<b>+i]``, output ``y[k*ldy+i]``."""
+    lines: list[str] = []
+    n_work = function.sz_w()
+    for k in range(function.n_instructions()):
+        op = function.instruction_id(k)
+        args = function.instruction_input(k)
+        res = function.instruction_output(k)
+        if op == ca.OP_INPUT:
+            block, element = args
+            lines.append(f"w{res[0]}=x{block}[{element}*ldx{block}+i];")
+        elif op == ca.OP_OUTPUT:
+            block, element = res
+            if block != 0:
+                raise ValueError("generated functions have one output block")
+            lines.append(f"y[{element}*ldy+i]=w{args[0]};")
+        elif op == ca.OP_CONST:
+            lines.append(f"w{res[0]}={c_double(function.instruction_constant(k))};")
+        elif op in _BINARY:
+            lines.append(f"w{res[0]}=" + _BINARY[op].format(a=f"w{args[0]}", b=f"w{args[1]}") + ";")
+        elif op in _UNARY:
+            lines.append(f"w{res[0]}=" + _UNARY[op].format(a=f"w{args[0]}") + ";")
+        else:
+            raise NotImplementedError(f"CasADi operation {op} in {function.name()} has no C translation")
+    return lines, n_work
+
+
+def batch_source(functions: list[ca.Function], header: str, manifest_json: str) -> str:
+    """The batched kernels, their strided entry points and the embedded manifest."""
+    out = [header, BATCH_PRELUDE]
+    for name in SIMD_UNARY:
+        out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double);")
+    for name in SIMD_BINARY:
+        out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double, double);")
+    out.append("")
+    for function in functions:
+        out.append(_kernel(function))
+        out.append(_entry(function, scalar=False))
+        out.append(_scalar_declaration(function))
+        out.append(_entry(function, scalar=True))
+    out.append(_manifest_c(manifest_json))
+    return "\n".join(out) + "\n"
+
+
+BATCH_PRELUDE = f"""#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SS_BLOCK {BLOCK}
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(SS_NO_CLONES)
+#define SS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SS_CLONES
+#endif
+#define SS_EXPORT __attribute__((visibility("default")))
+"""
+
+
+def _kernel(function: ca.Function) -> str:
+    name = function.name()
+    lines, n_work = kernel_body(function)
+    n_in = function.n_in()
+    params = ", ".join(
+        [f"const double* restrict x{b}, long ldx{b}" for b in range(n_in)] + ["double* restrict y, long ldy, long n"]
+    )
+    decl = ", ".join(f"w{k}" for k in range(n_work))
+    body = "\n      ".join(lines)
+    return f"""
+/* {name}: {count_operations(function)} operations per sample. */
+SS_CLONES static void k_{name}({params}) {{
+  #pragma omp simd
+  for (long i = 0; i < n; ++i) {{
+      double {decl};
+      {body}
+  }}
+}}
+"""
+
+
+def _entry(function: ca.Function, scalar: bool) -> str:
+    name = function.name()
+    n_in = function.n_in()
+    sizes = [function.numel_in(b) for b in range(n_in)]
+    n_out = function.numel_out(0)
+    total_in = sum(sizes)
+    offsets = [sum(sizes[:b]) for b in range(n_in)]
+    if scalar:
+        call_block = "\n".join(
+            [
+                "      for (long i = 0; i < m; ++i) {",
+                *[
+                    f"        for (long j = 0; j < {sizes[b]}; ++j) arg{b}[j] = xb[{b}][j*ldx[{b}]+i];"
+                    for b in range(n_in)
+                ],
+                f"        {name}(arg, res, iw, w, 0);",
+                f"        for (long j = 0; j < {n_out}; ++j) yb[j*ldy+i] = res0[j];",
+                "      }",
+            ]
+        )
+        locals_ = "\n".join(
+            [f"  double arg{b}[{sizes[b]}];" for b in range(n_in)]
+            + [
+                f"  double res0[{n_out}];",
+                f"  const double* arg[{max(function.sz_arg(), 1)}] = {{" + ", ".join(f"arg{b}" for b in range(n_in)) + "};",
+                f"  double* res[{max(function.sz_res(), 1)}] = {{res0}};",
+                f"  long long iw[{max(function.sz_iw(), 1)}];",
+                f"  double w[{max(function.sz_w(), 1)}];",
+            ]
+        )
+        suffix = "_scalar"
+    else:
+        args = ", ".join([f"xb[{b}], ldx[{b}]" for b in range(n_in)] + ["yb, ldy, m"])
+        call_block = f"      k_{name}({args});"
+        locals_ = ""
+        suffix = ""
+    return f"""
+SS_EXPORT int ss_{name}{suffix}(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
+    double* out, long out_sample_stride, long out_elem_stride, long n) {{
+{locals_}
+  int gather_out = out_sample_stride != 1;
+  int gather_in = 0;
+  for (int b = 0; b < {n_in}; ++b) gather_in |= in_sample_stride[b] != 1;
+  double* buffer = 0;
+  if (gather_in || gather_out) {{
+    buffer = (double*)malloc(sizeof(double) * SS_BLOCK * ({total_in} + {n_out}));
+    if (!buffer) return 1;
+  }}
+  for (long start = 0; start < n; start += (gather_in || gather_out) ? SS_BLOCK : n) {{
+    long m = (gather_in || gather_out) ? ((n - start < SS_BLOCK) ? n - start : SS_BLOCK) : n;
+    const double* xb[{n_in}];
+    long ldx[{n_in}];
+    double* yb;
+    long ldy;
+    static const long offset[{n_in}] = {{{", ".join(str(o) for o in offsets)}}};
+    static const long size[{n_in}] = {{{", ".join(str(s) for s in sizes)}}};
+    for (int b = 0; b < {n_in}; ++b) {{
+      const double* src = in[b] + start * in_sample_stride[b];
+      if (in_sample_stride[b] == 1) {{
+        xb[b] = src;
+        ldx[b] = in_elem_stride[b];
+      }} else {{
+        double* dst = buffer + offset[b] * SS_BLOCK;
+        for (long j = 0; j < size[b]; ++j)
+          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        xb[b] = dst;
+        ldx[b] = SS_BLOCK;
+      }}
+    }}
+    if (gather_out) {{
+      yb = buffer + {total_in} * SS_BLOCK;
+      ldy = SS_BLOCK;
+    }} else {{
+      yb = out + start;
+      ldy = out_elem_stride;
+    }}
+    {{
+{call_block}
+    }}
+    if (gather_out) {{
+      double* dst = out + start * out_sample_stride;
+      for (long i = 0; i < m; ++i)
+        for (long j = 0; j < {n_out}; ++j) dst[i * out_sample_stride + j * out_elem_stride] = yb[j * SS_BLOCK + i];
+    }}
+  }}
+  free(buffer);
+  return 0;
+}}
+"""
+
+
+def _scalar_declaration(function: ca.Function) -> str:
+    return (
+        f"int {function.name()}(const double** arg, double** res, long long* iw, double* w, int mem);"
+    )
+
+
+def _manifest_c(manifest_json: str) -> str:
+    compact = json.dumps(json.loads(manifest_json), sort_keys=True, separators=(",", ":"))
+    if not compact.isascii():
+        raise ValueError("the manifest must be ASCII")
+    chunks = [compact[i : i + 100] for i in range(0, len(compact), 100)]
+    body = "\n".join(f"  {json.dumps(chunk)}" for chunk in chunks)
+    return f"""
+static const char ss_manifest_text[] =
+{body};
+
+SS_EXPORT const char* ss_manifest(void) {{ return ss_manifest_text; }}
+"""
+
+
+def casadi_source(functions: list[ca.Function], module: str, header: str) -> str:
+    """CasADi's own C for the functions (the scalar reference path)."""
+    generator = ca.CodeGenerator(module, {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"})
+    for function in functions:
+        generator.add(function)
+    return header + generator.dump()

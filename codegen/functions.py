@@ -1,0 +1,156 @@
+"""The generated functions: which chain outputs each compiled function returns, under which names."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from servosizer.model import Model
+
+from .chain import Chain
+from .kinematics import (
+    BODY_NAMES,
+    JOINT_NAMES,
+    PASSIVE_NAMES,
+    Q_NAMES,
+    derive_direct,
+    derive_inverse,
+    derive_joint_to_actuator,
+)
+
+AXES = ("x", "y", "z")
+ROTATION_NAMES = tuple(f"r{i}{j}" for i in range(1, 4) for j in range(1, 4))
+
+
+@dataclass
+class FunctionSpec:
+    """One compiled function: named input blocks and named scalar outputs."""
+
+    name: str
+    doc: str
+    chain: Chain
+    inputs: list[tuple[str, list[sp.Symbol]]]
+    outputs: list[tuple[str, sp.Expr]] = field(default_factory=list)
+
+    def add(self, name: str, expr: sp.Expr) -> None:
+        self.outputs.append((name, expr))
+
+    def add_vector(self, prefix: str, vector: sp.Matrix, names: tuple[str, ...] = AXES) -> None:
+        for name, value in zip(names, list(vector), strict=True):
+            self.add(f"{prefix}{name}", value)
+
+
+def _rotation_row_major(R: sp.Matrix) -> list[sp.Expr]:
+    return [R[i, j] for i in range(3) for j in range(3)]
+
+
+def kinematics_functions(model: Model) -> list[FunctionSpec]:
+    """Direct and inverse kinematics and body motion, as compiled functions."""
+    dk = derive_direct(model)
+    chain = dk.chain
+    q_block = [("q", list(dk.q))]
+    motion_blocks = q_block + [("qd", list(dk.qd)), ("qdd", list(dk.qdd))]
+
+    direct = FunctionSpec(
+        "direct_kinematics",
+        "q -> passive joint angles (rad), TCP position (m) and rotation (row-major), conditioning",
+        chain,
+        q_block,
+    )
+    for name in PASSIVE_NAMES:
+        c, s = dk.cos_sin[name]
+        direct.add(name, sp.atan2(s, c))
+    direct.add_vector("tcp_", dk.tcp_position)
+    for name, value in zip(ROTATION_NAMES, _rotation_row_major(dk.tcp_rotation), strict=True):
+        direct.add(name, value)
+    for name, value in dk.diagnostics.items():
+        direct.add(name, value)
+
+    poses = FunctionSpec(
+        "body_poses",
+        "q -> every body's rotation (row-major, world axes), origin and centre of mass (m)",
+        chain,
+        q_block,
+    )
+    for body in BODY_NAMES:
+        frame = dk.bodies[body]
+        for name, value in zip(ROTATION_NAMES, _rotation_row_major(frame.rotation), strict=True):
+            poses.add(f"{body}.{name}", value)
+        poses.add_vector(f"{body}.origin_", frame.origin)
+        poses.add_vector(f"{body}.com_", frame.com)
+
+    motion = FunctionSpec(
+        "body_motion",
+        "(q, qd, qdd) -> every body's angular velocity and acceleration, origin and centre-of-mass "
+        "velocity and acceleration (world axes, SI), and the passive joints' rates",
+        chain,
+        motion_blocks,
+    )
+    for body in BODY_NAMES:
+        frame = dk.bodies[body]
+        omega = chain.let_matrix(f"omega_{body}", frame.omega)
+        v_origin = chain.dt_let(f"v_{body}", frame.origin)
+        v_com = chain.dt_let(f"vc_{body}", frame.com)
+        motion.add_vector(f"{body}.omega_", omega)
+        motion.add_vector(f"{body}.omegad_", chain.dt(omega))
+        motion.add_vector(f"{body}.v_", v_origin)
+        motion.add_vector(f"{body}.a_", chain.dt(v_origin))
+        motion.add_vector(f"{body}.vc_", v_com)
+        motion.add_vector(f"{body}.ac_", chain.dt(v_com))
+    for name in PASSIVE_NAMES:
+        rate = dk.rates[name]
+        motion.add(f"{name}_rate", rate)
+        motion.add(f"{name}_acc", chain.dt(rate))
+
+    ik = derive_inverse(model, with_motion=False)
+    pose_block = [("pose", [s for s in ik.pose])]
+    inverse = FunctionSpec(
+        "inverse_kinematics",
+        "TCP pose (position m, rotation row-major) -> q on the model's branch, arm joints, conditioning",
+        ik.chain,
+        pose_block,
+    )
+    inverse.add_vector("", ik.q, Q_NAMES)
+    inverse.add_vector("", ik.joints, ("theta1", "beta", "alpha"))
+    for name, value in ik.diagnostics.items():
+        inverse.add(name, value)
+
+    ikm = derive_inverse(model, with_motion=True)
+    chain_m = ikm.chain
+    symbols = {s.name: s for s in chain_m.inputs}
+    inverse_motion = FunctionSpec(
+        "inverse_kinematics_motion",
+        "TCP pose, twist (v, omega) and its rate (a, omegad), world axes -> (q, qd, qdd)",
+        chain_m,
+        [
+            ("pose", list(ikm.pose)),
+            ("twist", [symbols[n] for n in ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z")]),
+            ("twist_rate", [symbols[n] for n in ("a_x", "a_y", "a_z", "omegad_x", "omegad_y", "omegad_z")]),
+        ],
+    )
+    qd = chain_m.let_matrix("qd", chain_m.dt(ikm.q))
+    inverse_motion.add_vector("q_", ikm.q, Q_NAMES)
+    inverse_motion.add_vector("qd_", qd, Q_NAMES)
+    inverse_motion.add_vector("qdd_", chain_m.dt(qd), Q_NAMES)
+    for name, value in ikm.diagnostics.items():
+        inverse_motion.add(name, value)
+
+    ja = derive_joint_to_actuator(model)
+    chain_j = ja.chain
+    names_j = {s.name: s for s in chain_j.inputs}
+    joint = FunctionSpec(
+        "joint_to_actuator_motion",
+        "serial joint angles (theta1, beta, alpha, th4, th5, th6), rates, accelerations -> (q, qd, qdd)",
+        chain_j,
+        [
+            ("joints", list(ja.joints)),
+            ("joints_d", [names_j[f"jd_{n}"] for n in JOINT_NAMES]),
+            ("joints_dd", [names_j[f"jdd_{n}"] for n in JOINT_NAMES]),
+        ],
+    )
+    qd_j = chain_j.let_matrix("qd", chain_j.dt(ja.q))
+    joint.add_vector("q_", ja.q, Q_NAMES)
+    joint.add_vector("qd_", qd_j, Q_NAMES)
+    joint.add_vector("qdd_", chain_j.dt(qd_j), Q_NAMES)
+    return [direct, poses, motion, inverse, inverse_motion, joint]

@@ -1,0 +1,469 @@
+"""Closed-form kinematics of the serial-parallel manipulator, derived in SymPy.
+
+Direct kinematics (the paper's ref. [1]): the actuated coordinates
+q = (s1, s2, s3, th4, th5, th6) give
+
+* theta1 from the planar lever loop |L(theta1) - E| = s1;
+* the spherical joint P in the column frame as the intersection of the
+  spheres |P - A| = s2, |P - B| = s3 (the actuator triangle) and
+  |P - D| = |P_O| (P on the outrigger);
+* beta, alpha from P - D = Rz(beta) Ry(-alpha) P_O;
+* psi from P lying in the carrier plane, the cylinder angles phi2, phi3
+  from the rod directions, phi1 from E -> L.
+
+No angle is ever taken from a transcendental inverse inside the chain: each
+joint is carried as a (cos, sin) pair found algebraically, on the branch that
+holds the home pose theta1 = beta = alpha = psi = 0. The inverse kinematics
+runs the same geometry backwards from the wrist centre.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from servosizer.model import Model, ModelError
+
+from .chain import Chain, rot_x, rot_y, rot_z
+
+Q_NAMES = ("s1", "s2", "s3", "th4", "th5", "th6")
+JOINT_NAMES = ("theta1", "beta", "alpha", "th4", "th5", "th6")
+PASSIVE_NAMES = ("theta1", "beta", "alpha", "psi", "phi1", "phi2", "phi3")
+BODY_NAMES = (
+    "column",
+    "yoke",
+    "outrigger",
+    "carrier",
+    "cylinder1",
+    "rod1",
+    "cylinder2",
+    "rod2",
+    "cylinder3",
+    "rod3",
+    "link4",
+    "link5",
+    "link6",
+    "payload",
+)
+Z = sp.Matrix([0, 0, 1])
+
+
+@dataclass(frozen=True)
+class Branches:
+    """Signs that select the home-pose branch of each closed-form solution."""
+
+    theta1: int
+    alpha_from_p: int
+    trilateration: int
+    psi: int
+    alpha_from_w: int
+    beta_from_w: int
+    theta5: int
+
+
+def _sign(value: float, what: str) -> int:
+    if abs(value) < 1e-12:
+        raise ModelError(f"model geometry: the home pose is singular for {what}")
+    return 1 if value > 0 else -1
+
+
+def home_branches(model: Model) -> Branches:
+    """Branch signs for which the closed forms pass through the home pose."""
+    p = model.spec.points
+    e, lever = np.array(p.E_world_m), np.array(p.L_column_m)
+    a, b, d = np.array(p.A_column_m), np.array(p.B_column_m), np.array(p.D_column_m)
+    p_o, w_o = np.array(p.P_outrigger_m), np.array(p.W_outrigger_m)
+    # a c + b s = r is solved as c = (a u - b w)/R, s = (b u + a w)/R with w = sigma sqrt(1-u^2);
+    # at angle 0, w = -b/R, so sigma = sign(-b).
+    b_theta1 = e[1] * lever[0] - e[0] * lever[1]
+    e1, e2, e3 = _trilateration_axes_numeric(a, b, d)
+    p_home = d + p_o
+    r_home = w_o[0]
+    b_beta = d[1] * r_home - d[0] * w_o[1]
+    return Branches(
+        theta1=_sign(-b_theta1, "the lever loop (actuator 1 at a dead point)"),
+        alpha_from_p=_sign(-p_o[0], "alpha from P"),
+        trilateration=_sign(float(np.dot(p_home - a, e3)), "the actuator triangle"),
+        psi=_sign(float(p_home[2] - a[2]), "the carrier angle psi"),
+        alpha_from_w=_sign(-w_o[0], "alpha from the wrist centre"),
+        beta_from_w=_sign(-b_beta, "beta from the wrist centre"),
+        theta5=model.spec.branches.wrist_theta5_sign,
+    )
+
+
+def _trilateration_axes_numeric(a: np.ndarray, b: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, ...]:
+    e1 = (b - a) / np.linalg.norm(b - a)
+    perp = (d - a) - np.dot(d - a, e1) * e1
+    e2 = perp / np.linalg.norm(perp)
+    return e1, e2, np.cross(e1, e2)
+
+
+def solve_cos_sin(
+    chain: Chain, name: str, a: sp.Expr, b: sp.Expr, r: sp.Expr, sigma: int
+) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """Solve a cos(x) + b sin(x) = r on a branch: (cos x, sin x, 1 - u^2)."""
+    radius = chain.let(f"{name}_R", sp.sqrt(a**2 + b**2))
+    u = chain.let(f"{name}_u", r / radius)
+    disc = chain.let(f"{name}_disc", 1 - u**2)
+    w = chain.let(f"{name}_w", sigma * sp.sqrt(disc))
+    c = chain.let(f"c_{name}", (a * u - b * w) / radius)
+    s = chain.let(f"s_{name}", (b * u + a * w) / radius)
+    return c, s, disc
+
+
+def joint_rate(chain: Chain, c: sp.Expr, s: sp.Expr) -> sp.Expr:
+    """Angular rate of a joint carried as (cos, sin): c ds/dt - s dc/dt."""
+    return c * chain.dt(s) - s * chain.dt(c)
+
+
+def cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
+    return u.cross(v)
+
+
+@dataclass
+class Body:
+    """A body's frame in world axes: rotation, origin, centre of mass, angular velocity."""
+
+    rotation: sp.Matrix
+    origin: sp.Matrix
+    com: sp.Matrix
+    omega: sp.Matrix
+
+
+@dataclass
+class ArmParameters:
+    E: sp.Matrix
+    L: sp.Matrix
+    D: sp.Matrix
+    A: sp.Matrix
+    B: sp.Matrix
+    P_O: sp.Matrix
+    W_O: sp.Matrix
+    TCP: sp.Matrix
+
+
+def arm_parameters(chain: Chain, model: Model) -> ArmParameters:
+    p = model.spec.points
+    return ArmParameters(
+        E=chain.parameter_vector("E", p.E_world_m),
+        L=chain.parameter_vector("L", p.L_column_m),
+        D=chain.parameter_vector("D", p.D_column_m),
+        A=chain.parameter_vector("A", p.A_column_m),
+        B=chain.parameter_vector("B", p.B_column_m),
+        P_O=chain.parameter_vector("PO", p.P_outrigger_m),
+        W_O=chain.parameter_vector("WO", p.W_outrigger_m),
+        TCP=chain.parameter_vector("TCP", p.TCP_flange_m),
+    )
+
+
+@dataclass
+class DirectKinematics:
+    """Everything the direct kinematics derives from q."""
+
+    chain: Chain
+    q: sp.Matrix
+    qd: sp.Matrix
+    qdd: sp.Matrix
+    cos_sin: dict[str, tuple[sp.Expr, sp.Expr]]
+    bodies: dict[str, Body]
+    tcp_position: sp.Matrix
+    tcp_rotation: sp.Matrix
+    diagnostics: dict[str, sp.Expr]
+    rates: dict[str, sp.Expr]
+
+
+def derive_direct(model: Model) -> DirectKinematics:
+    """Derive the direct kinematics, every body's frame and its angular velocity."""
+    chain = Chain()
+    branches = home_branches(model)
+    prm = arm_parameters(chain, model)
+    q = chain.inputs_vector(Q_NAMES)
+    qd = chain.inputs_vector([f"qd_{n}" for n in Q_NAMES])
+    qdd = chain.inputs_vector([f"qdd_{n}" for n in Q_NAMES])
+    for i in range(6):
+        chain.set_derivative(q[i], qd[i])
+        chain.set_derivative(qd[i], qdd[i])
+    s1, s2, s3 = q[0], q[1], q[2]
+    E, L, D, A, B, P_O, W_O = prm.E, prm.L, prm.D, prm.A, prm.B, prm.P_O, prm.W_O
+
+    # Lever loop: |Rz(theta1) L - E|^2 = s1^2, i.e. a cos + b sin = r.
+    a1 = E[0] * L[0] + E[1] * L[1]
+    b1 = E[1] * L[0] - E[0] * L[1]
+    r1 = (L.dot(L) + E.dot(E) - s1**2) / 2 - E[2] * L[2]
+    c1, sn1, disc_lever = solve_cos_sin(chain, "theta1", a1, b1, r1, branches.theta1)
+    R_C = rot_z(c1, sn1)
+
+    # Actuator triangle: P (column frame) from three spheres about A, B, D.
+    d_ab = B[1] - A[1]
+    DA = D - A
+    i_d = DA[1]
+    perp = sp.Matrix([DA[0], 0, DA[2]])
+    j_d = sp.sqrt(perp.dot(perp))
+    e1 = sp.Matrix([0, 1, 0])
+    e2 = perp / j_d
+    e3 = e1.cross(e2)
+    rho2 = P_O.dot(P_O)
+    x_t = chain.let("tri_x", (s2**2 - s3**2 + d_ab**2) / (2 * d_ab))
+    y_t = chain.let("tri_y", (s2**2 - rho2 + i_d**2 + j_d**2 - 2 * i_d * x_t) / (2 * j_d))
+    zz_t = chain.let("tri_zz", s2**2 - x_t**2 - y_t**2)
+    z_t = chain.let("tri_z", branches.trilateration * sp.sqrt(zz_t))
+    P_C = chain.let_matrix("P_C", A + x_t * e1 + y_t * e2 + z_t * e3)
+    disc_triangle = chain.let("tri_disc", zz_t / s2**2)
+
+    # Outrigger angles: P - D = Rz(beta) Ry(-alpha) P_O.
+    v = P_C - D
+    ca_, sa_, disc_alpha = solve_cos_sin(chain, "alpha", P_O[2], P_O[0], v[2], branches.alpha_from_p)
+    r_xy = chain.let("beta_rx", P_O[0] * ca_ - P_O[2] * sa_)
+    n_xy = chain.let("beta_n", r_xy**2 + P_O[1] ** 2)
+    cb = chain.let("c_beta", (v[0] * r_xy + v[1] * P_O[1]) / n_xy)
+    sb = chain.let("s_beta", (v[1] * r_xy - v[0] * P_O[1]) / n_xy)
+
+    # Carrier: P - A has no x component in the carrier frame T = C Ry(psi).
+    vA = P_C - A
+    n_psi = chain.let("psi_n", sp.sqrt(vA[0] ** 2 + vA[2] ** 2))
+    cpsi = chain.let("c_psi", branches.psi * vA[2] / n_psi)
+    spsi = chain.let("s_psi", branches.psi * vA[0] / n_psi)
+    # Rod directions in the carrier frame: (0, -sin phi, cos phi) s.
+    t_z = chain.let("tri_tz", spsi * vA[0] + cpsi * vA[2])
+    c_phi2 = chain.let("c_phi2", t_z / s2)
+    s_phi2 = chain.let("s_phi2", -vA[1] / s2)
+    c_phi3 = chain.let("c_phi3", t_z / s3)
+    s_phi3 = chain.let("s_phi3", -(vA[1] - d_ab) / s3)
+
+    # Column actuator: horizontal, from E to L.
+    L_w = chain.let_matrix("L_w", R_C * L)
+    EL = L_w - E
+    c_phi1 = chain.let("c_phi1", EL[0] / s1)
+    s_phi1 = chain.let("s_phi1", EL[1] / s1)
+
+    # Rotations, world axes.
+    R_C = chain.let_matrix("R_C", R_C)
+    R_Y = chain.let_matrix("R_Y", R_C * rot_z(cb, sb))
+    R_O = chain.let_matrix("R_O", R_Y * rot_y(ca_, -sa_))
+    R_T = chain.let_matrix("R_T", R_C * rot_y(cpsi, spsi))
+    R_K2 = chain.let_matrix("R_K2", R_T * rot_x(c_phi2, s_phi2))
+    R_K3 = chain.let_matrix("R_K3", R_T * rot_x(c_phi3, s_phi3))
+    R_K1 = chain.let_matrix("R_K1", rot_z(c_phi1, s_phi1))
+    c4, s4 = chain.let("c_th4", sp.cos(q[3])), chain.let("s_th4", sp.sin(q[3]))
+    c5, s5 = chain.let("c_th5", sp.cos(q[4])), chain.let("s_th5", sp.sin(q[4]))
+    c6, s6 = chain.let("c_th6", sp.cos(q[5])), chain.let("s_th6", sp.sin(q[5]))
+    R_4 = chain.let_matrix("R_4", R_O * rot_x(c4, s4))
+    R_5 = chain.let_matrix("R_5", R_4 * rot_y(c5, s5))
+    R_6 = chain.let_matrix("R_6", R_5 * rot_x(c6, s6))
+
+    # Origins, world.
+    D_w = chain.let_matrix("D_w", R_C * D)
+    A_w = chain.let_matrix("A_w", R_C * A)
+    B_w = chain.let_matrix("B_w", R_C * B)
+    P_w = chain.let_matrix("P_w", R_C * P_C)
+    W_w = chain.let_matrix("W_w", D_w + R_O * W_O)
+    TCP_w = chain.let_matrix("TCP_w", W_w + R_6 * prm.TCP)
+
+    # Joint rates from the (cos, sin) pairs; angular velocities by composition.
+    rates = {
+        "theta1": chain.let("rate_theta1", joint_rate(chain, c1, sn1)),
+        "beta": chain.let("rate_beta", joint_rate(chain, cb, sb)),
+        "alpha": chain.let("rate_alpha", joint_rate(chain, ca_, sa_)),
+        "psi": chain.let("rate_psi", joint_rate(chain, cpsi, spsi)),
+        "phi1": chain.let("rate_phi1", joint_rate(chain, c_phi1, s_phi1)),
+        "phi2": chain.let("rate_phi2", joint_rate(chain, c_phi2, s_phi2)),
+        "phi3": chain.let("rate_phi3", joint_rate(chain, c_phi3, s_phi3)),
+    }
+    w_C = rates["theta1"] * Z
+    w_Y = w_C + rates["beta"] * Z
+    w_O = chain.let_matrix("w_O", w_Y - rates["alpha"] * R_Y[:, 1])
+    w_T = chain.let_matrix("w_T", w_C + rates["psi"] * R_C[:, 1])
+    w_K2 = chain.let_matrix("w_K2", w_T + rates["phi2"] * R_T[:, 0])
+    w_K3 = chain.let_matrix("w_K3", w_T + rates["phi3"] * R_T[:, 0])
+    w_K1 = rates["phi1"] * Z
+    w_4 = chain.let_matrix("w_4", w_O + qd[3] * R_O[:, 0])
+    w_5 = chain.let_matrix("w_5", w_4 + qd[4] * R_4[:, 1])
+    w_6 = chain.let_matrix("w_6", w_5 + qd[5] * R_5[:, 0])
+
+    spec = model.spec
+    cyl, rod = spec.actuators.cylinder, spec.actuators.rod
+
+    def com(name: str, R: sp.Matrix, origin: sp.Matrix, local: sp.Matrix) -> sp.Matrix:
+        return chain.let_matrix(f"com_{name}", origin + R * local)
+
+    def body_com(name: str) -> sp.Matrix:
+        return chain.parameter_vector(f"c_{name}", getattr(spec.bodies, name).com_m)
+
+    cyl_com = chain.parameter("cyl_com", cyl.com_from_pivot_m)
+    rod_com = chain.parameter("rod_com", rod.com_behind_tip_m)
+    along_z, along_x = sp.Matrix([0, 0, 1]), sp.Matrix([1, 0, 0])
+    zero = sp.zeros(3, 1)
+    s1_x = s1 * along_x
+    frames = {
+        "column": (R_C, zero, body_com("column"), w_C),
+        "yoke": (R_Y, D_w, body_com("yoke"), w_Y),
+        "outrigger": (R_O, D_w, body_com("outrigger"), w_O),
+        "carrier": (R_T, A_w, body_com("carrier"), w_T),
+        "cylinder1": (R_K1, E, cyl_com * along_x, w_K1),
+        "rod1": (R_K1, E + R_K1 * s1_x, -rod_com * along_x, w_K1),
+        "cylinder2": (R_K2, A_w, cyl_com * along_z, w_K2),
+        "rod2": (R_K2, P_w, -rod_com * along_z, w_K2),
+        "cylinder3": (R_K3, B_w, cyl_com * along_z, w_K3),
+        "rod3": (R_K3, P_w, -rod_com * along_z, w_K3),
+        "link4": (R_4, W_w, body_com("link4"), w_4),
+        "link5": (R_5, W_w, body_com("link5"), w_5),
+        "link6": (R_6, W_w, body_com("link6"), w_6),
+        "payload": (R_6, TCP_w, zero, w_6),
+    }
+    bodies = {}
+    for name in BODY_NAMES:
+        R, origin, local, omega = frames[name]
+        origin = chain.let_matrix(f"o_{name}", origin)
+        bodies[name] = Body(R, origin, com(name, R, origin, local), omega)
+
+    # Conditioning: the arm's loop Jacobian J = d(s1, s2, s3)/d(theta1, beta, alpha)
+    # is block diagonal (s1 depends on theta1 only, s2 and s3 on beta and alpha).
+    j11 = chain.let("jac_s1_theta1", EL.dot(Z.cross(L_w)) / s1)
+    y_Y = sp.Matrix([-sb, cb, 0])
+    dP_dbeta = Z.cross(v)
+    dP_dalpha = (-y_Y).cross(v)
+    uA = (P_C - A) / s2
+    uB = (P_C - B) / s3
+    m11, m12 = chain.let("jac_s2_beta", uA.dot(dP_dbeta)), chain.let("jac_s2_alpha", uA.dot(dP_dalpha))
+    m21, m22 = chain.let("jac_s3_beta", uB.dot(dP_dbeta)), chain.let("jac_s3_alpha", uB.dot(dP_dalpha))
+    frob = chain.let("jac_tri_frob", m11**2 + m12**2 + m21**2 + m22**2)
+    det = chain.let("jac_tri_det", m11 * m22 - m12 * m21)
+    gap = chain.let("jac_tri_gap", sp.sqrt(sp.Max(frob**2 - 4 * det**2, 0)))
+    sig_max = chain.let("jac_tri_smax", sp.sqrt((frob + gap) / 2))
+    sig_min = chain.let("jac_tri_smin", sp.Abs(det) / sig_max)
+    abs_j11 = sp.Abs(j11)
+    cond_arm = sp.Max(abs_j11, sig_max) / sp.Min(abs_j11, sig_min)
+    cos5 = sp.Abs(c5)
+    cond_wrist = sp.sqrt((1 + cos5) / (1 - cos5))
+
+    cos_sin = {
+        "theta1": (c1, sn1),
+        "beta": (cb, sb),
+        "alpha": (ca_, sa_),
+        "psi": (cpsi, spsi),
+        "phi1": (c_phi1, s_phi1),
+        "phi2": (c_phi2, s_phi2),
+        "phi3": (c_phi3, s_phi3),
+    }
+    diagnostics = {
+        "cond_arm": cond_arm,
+        "cond_wrist": cond_wrist,
+        "disc_lever": disc_lever,
+        "disc_triangle": disc_triangle,
+        "disc_alpha": disc_alpha,
+    }
+    return DirectKinematics(chain, q, qd, qdd, cos_sin, bodies, TCP_w, R_6, diagnostics, rates)
+
+
+@dataclass
+class InverseKinematics:
+    chain: Chain
+    pose: sp.Matrix
+    q: sp.Matrix
+    joints: sp.Matrix
+    diagnostics: dict[str, sp.Expr]
+
+
+def _pose_inputs(chain: Chain) -> tuple[sp.Matrix, sp.Matrix]:
+    p = chain.inputs_vector(["tcp_x", "tcp_y", "tcp_z"])
+    R = sp.Matrix(3, 3, [chain.input(f"r{i}{j}") for i in range(1, 4) for j in range(1, 4)])
+    return p, R
+
+
+def derive_inverse(model: Model, with_motion: bool) -> InverseKinematics:
+    """Derive q from the TCP pose; with motion, the pose's rates are inputs too."""
+    chain = Chain()
+    branches = home_branches(model)
+    prm = arm_parameters(chain, model)
+    p, R = _pose_inputs(chain)
+    if with_motion:
+        v = chain.inputs_vector(["v_x", "v_y", "v_z"])
+        w = chain.inputs_vector(["omega_x", "omega_y", "omega_z"])
+        a = chain.inputs_vector(["a_x", "a_y", "a_z"])
+        wd = chain.inputs_vector(["omegad_x", "omegad_y", "omegad_z"])
+        Rdot = w.cross(R[:, 0]).row_join(w.cross(R[:, 1])).row_join(w.cross(R[:, 2]))
+        for i in range(3):
+            chain.set_derivative(p[i], v[i])
+            chain.set_derivative(v[i], a[i])
+            chain.set_derivative(w[i], wd[i])
+            for j in range(3):
+                chain.set_derivative(R[i, j], Rdot[i, j])
+    E, L, D, A, B, P_O, W_O = prm.E, prm.L, prm.D, prm.A, prm.B, prm.P_O, prm.W_O
+
+    W = chain.let_matrix("W", p - R * prm.TCP)
+    # alpha from the wrist centre's height: (Ry(-alpha) W_O)_z = W_z - D_z.
+    ca_, sa_, disc_alpha = solve_cos_sin(chain, "alpha", W_O[2], W_O[0], W[2] - D[2], branches.alpha_from_w)
+    r = chain.let("r_w", W_O[0] * ca_ - W_O[2] * sa_)
+    # beta from the horizontal distance: |D_xy + Rz(beta) (r, w_y)| = |W_xy|.
+    a_b = D[0] * r + D[1] * W_O[1]
+    b_b = D[1] * r - D[0] * W_O[1]
+    rhs = (W[0] ** 2 + W[1] ** 2 - D[0] ** 2 - D[1] ** 2 - r**2 - W_O[1] ** 2) / 2
+    cb, sb, disc_beta = solve_cos_sin(chain, "beta", a_b, b_b, rhs, branches.beta_from_w)
+    # theta1 turns V = D_xy + Rz(beta)(r, w_y) onto W_xy.
+    Vx = chain.let("V_x", D[0] + cb * r - sb * W_O[1])
+    Vy = chain.let("V_y", D[1] + sb * r + cb * W_O[1])
+    nV = chain.let("V_n", Vx**2 + Vy**2)
+    c1 = chain.let("c_theta1", (W[0] * Vx + W[1] * Vy) / nV)
+    s1 = chain.let("s_theta1", (W[1] * Vx - W[0] * Vy) / nV)
+    R_C = rot_z(c1, s1)
+    R_CYO = chain.let_matrix("R_CYO", rot_z(cb, sb) * rot_y(ca_, -sa_))
+    P_C = chain.let_matrix("P_C", D + R_CYO * P_O)
+    L_w = R_C * L
+    q_s1 = chain.let("s1", sp.sqrt((L_w - E).dot(L_w - E)))
+    q_s2 = chain.let("s2", sp.sqrt((P_C - A).dot(P_C - A)))
+    q_s3 = chain.let("s3", sp.sqrt((P_C - B).dot(P_C - B)))
+    # Wrist: Rx(th4) Ry(th5) Rx(th6) = R_O^T R.
+    R_O = chain.let_matrix("R_O", R_C * R_CYO)
+    Rw = chain.let_matrix("Rw", R_O.T * R)
+    sigma = branches.theta5
+    sin5 = chain.let("sin5", sp.sqrt(Rw[1, 0] ** 2 + Rw[2, 0] ** 2))
+    th5 = chain.let("th5", sp.atan2(sigma * sin5, Rw[0, 0]))
+    th4 = chain.let("th4", sp.atan2(sigma * Rw[1, 0], -sigma * Rw[2, 0]))
+    th6 = chain.let("th6", sp.atan2(sigma * Rw[0, 1], sigma * Rw[0, 2]))
+    q = sp.Matrix([q_s1, q_s2, q_s3, th4, th5, th6])
+    joints = sp.Matrix([sp.atan2(s1, c1), sp.atan2(sb, cb), sp.atan2(sa_, ca_)])
+    cos5 = sp.Abs(Rw[0, 0])
+    diagnostics = {
+        "disc_alpha": disc_alpha,
+        "disc_beta": disc_beta,
+        "cond_wrist": sp.sqrt((1 + cos5) / (1 - cos5)),
+    }
+    pose = p.col_join(R.reshape(9, 1))
+    return InverseKinematics(chain, pose, q, joints, diagnostics)
+
+
+@dataclass
+class JointToActuator:
+    chain: Chain
+    joints: sp.Matrix
+    q: sp.Matrix
+
+
+def derive_joint_to_actuator(model: Model) -> JointToActuator:
+    """Actuator coordinates from the serial joint angles (theta1, beta, alpha, th4, th5, th6)."""
+    chain = Chain()
+    prm = arm_parameters(chain, model)
+    j = chain.inputs_vector(JOINT_NAMES)
+    jd = chain.inputs_vector([f"jd_{n}" for n in JOINT_NAMES])
+    jdd = chain.inputs_vector([f"jdd_{n}" for n in JOINT_NAMES])
+    for i in range(6):
+        chain.set_derivative(j[i], jd[i])
+        chain.set_derivative(jd[i], jdd[i])
+    c1, s1 = chain.let("c_theta1", sp.cos(j[0])), chain.let("s_theta1", sp.sin(j[0]))
+    cb, sb = chain.let("c_beta", sp.cos(j[1])), chain.let("s_beta", sp.sin(j[1]))
+    ca_, sa_ = chain.let("c_alpha", sp.cos(j[2])), chain.let("s_alpha", sp.sin(j[2]))
+    L_w = chain.let_matrix("L_w", rot_z(c1, s1) * prm.L)
+    P_C = chain.let_matrix("P_C", prm.D + rot_z(cb, sb) * rot_y(ca_, -sa_) * prm.P_O)
+    q = sp.Matrix(
+        [
+            chain.let("s1", sp.sqrt((L_w - prm.E).dot(L_w - prm.E))),
+            chain.let("s2", sp.sqrt((P_C - prm.A).dot(P_C - prm.A))),
+            chain.let("s3", sp.sqrt((P_C - prm.B).dot(P_C - prm.B))),
+            j[3],
+            j[4],
+            j[5],
+        ]
+    )
+    return JointToActuator(chain, j, q)

@@ -1,0 +1,139 @@
+"""Translate a SymPy chain into a CasADi SX function (model numbers become constants)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import casadi as ca
+import sympy as sp
+
+from .chain import Chain
+
+_FUNCTIONS: dict[type, Callable[..., ca.SX]] = {
+    sp.sin: ca.sin,
+    sp.cos: ca.cos,
+    sp.tan: ca.tan,
+    sp.asin: ca.asin,
+    sp.acos: ca.acos,
+    sp.atan: ca.atan,
+    sp.atan2: ca.atan2,
+    sp.exp: ca.exp,
+    sp.log: ca.log,
+    sp.Abs: ca.fabs,
+    sp.sign: ca.sign,
+}
+
+
+def _pow(base: ca.SX, exponent: sp.Expr) -> ca.SX:
+    if exponent == 2:
+        return base * base
+    if exponent == -1:
+        return 1 / base
+    if exponent == -2:
+        return 1 / (base * base)
+    if exponent == sp.Rational(1, 2):
+        return ca.sqrt(base)
+    if exponent == sp.Rational(-1, 2):
+        return 1 / ca.sqrt(base)
+    if exponent == sp.Rational(3, 2):
+        return base * ca.sqrt(base)
+    if exponent == sp.Rational(-3, 2):
+        return 1 / (base * ca.sqrt(base))
+    if exponent.is_Integer and exponent > 0:
+        result = base
+        for _ in range(int(exponent) - 1):
+            result = result * base
+        return result
+    if exponent.is_Integer and exponent < 0:
+        return 1 / _pow(base, -exponent)
+    return ca.power(base, float(exponent))
+
+
+class SympyToCasadi:
+    """Converts expressions over chain symbols, with a memo shared across calls."""
+
+    def __init__(self, env: dict[sp.Symbol, ca.SX]) -> None:
+        self.env = env
+        self._memo: dict[sp.Expr, ca.SX] = {}
+
+    def __call__(self, expr: sp.Expr) -> ca.SX:
+        expr = sp.sympify(expr)
+        hit = self._memo.get(expr)
+        if hit is not None:
+            return hit
+        result = self._convert(expr)
+        self._memo[expr] = result
+        return result
+
+    def _convert(self, expr: sp.Expr) -> ca.SX:
+        if expr.is_Symbol:
+            try:
+                return self.env[expr]
+            except KeyError:
+                raise KeyError(f"symbol {expr} is not defined before use") from None
+        if expr.is_Number:
+            return ca.SX(float(expr))
+        if expr.is_Add:
+            terms = [self(a) for a in expr.args]
+            result = terms[0]
+            for term in terms[1:]:
+                result = result + term
+            return result
+        if expr.is_Mul:
+            coefficient, factors = expr.as_coeff_mul()
+            result = None
+            for factor in factors:
+                value = self(factor)
+                result = value if result is None else result * value
+            if result is None:
+                return ca.SX(float(coefficient))
+            if coefficient == -1:
+                return -result
+            if coefficient != 1:
+                return float(coefficient) * result
+            return result
+        if expr.is_Pow:
+            base, exponent = expr.args
+            if not exponent.is_Number:
+                return ca.power(self(base), self(exponent))
+            return _pow(self(base), exponent)
+        if isinstance(expr, sp.Max):
+            args = [self(a) for a in expr.args]
+            result = args[0]
+            for value in args[1:]:
+                result = ca.fmax(result, value)
+            return result
+        if isinstance(expr, sp.Min):
+            args = [self(a) for a in expr.args]
+            result = args[0]
+            for value in args[1:]:
+                result = ca.fmin(result, value)
+            return result
+        function = _FUNCTIONS.get(expr.func)
+        if function is None:
+            raise NotImplementedError(f"no CasADi translation for {expr.func}")
+        return function(*[self(a) for a in expr.args])
+
+
+def chain_function(
+    name: str,
+    chain: Chain,
+    inputs: Sequence[tuple[str, Sequence[sp.Symbol]]],
+    outputs: Sequence[sp.Expr],
+    extra_inputs: Sequence[tuple[str, Sequence[sp.Symbol]]] = (),
+) -> ca.Function:
+    """An SX function of the chain's input blocks returning the outputs as one column."""
+    env: dict[sp.Symbol, ca.SX] = {s: ca.SX(v) for s, v in chain.parameters.items()}
+    sx_inputs = []
+    for block, symbols in list(inputs) + list(extra_inputs):
+        sx = ca.SX.sym(block, len(symbols))
+        for k, symbol in enumerate(symbols):
+            env[symbol] = sx[k]
+        sx_inputs.append(sx)
+    convert = SympyToCasadi(env)
+    for symbol, expr in chain.needed(outputs):
+        env[symbol] = convert(expr)
+    out = ca.vertcat(*[convert(e) for e in outputs])
+    out = ca.cse(out)
+    names = [block for block, _ in list(inputs) + list(extra_inputs)]
+    return ca.Function(name, sx_inputs, [out], names, ["out"])

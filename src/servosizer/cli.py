@@ -1,0 +1,212 @@
+"""The command line: ``servosizer generate | kinematics | ik | task | bench``."""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import click
+import numpy as np
+from rich.console import Console
+from rich.table import Table as RichTable
+
+from .checks import KinematicsError
+from .library import StaleCodeError
+from .machine import POSE_NAMES, Q_NAMES, Machine, default_code_dir
+from .model import ModelError, load_model
+from .tables import TableError, extend_table, read_table, write_table_atomically
+
+EXPECTED_ERRORS = (ModelError, KinematicsError, StaleCodeError, TableError)
+DEFAULT_GENERATED = Path("generated") / "reference"
+
+model_option = click.option(
+    "--model", "model_path", type=click.Path(dir_okay=False), default=None, help="Model file (default: the shipped reference model)."
+)
+code_dir_option = click.option(
+    "--code-dir",
+    type=click.Path(file_okay=False),
+    default=None,
+    help="Directory of the model's generated code (default: MODEL.generated beside the model file).",
+)
+
+
+def fail(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(1)
+
+
+def _row_message(error: KinematicsError, path: str) -> str:
+    return f"{path}: row {error.sample + 1} (line {error.sample + 2}): {error}"
+
+
+@click.group()
+@click.version_option(package_name="servosizer")
+def main() -> None:
+    """servosizer: size the servomotors of a serial-parallel manipulator."""
+
+
+@main.command()
+@model_option
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None, help="Directory for the generated code.")
+@click.option("--check", is_flag=True, help="Exit non-zero if the generated code is stale; write nothing.")
+@click.option("--no-compile", is_flag=True, help="Write the C files but do not compile them.")
+def generate(model_path: str | None, out_dir: str | None, check: bool, no_compile: bool) -> None:
+    """Derive the model's equations and write (and compile) its C code."""
+    try:
+        from servosizer_codegen import build
+    except ImportError as error:  # pragma: no cover - depends on the install
+        fail(f"the build step needs SymPy and CasADi: pip install 'servosizer[codegen]' ({error})")
+    try:
+        model = load_model(model_path)
+        if out_dir is None:
+            out_dir = str(DEFAULT_GENERATED if model_path is None else default_code_dir(Path(model_path)))
+        target = Path(out_dir)
+        build.check_versions()
+        if check:
+            generated = build.generate_sources(model)
+            stale = build.stale_files(generated, target)
+            if stale:
+                fail(
+                    f"generated code in {target} is stale for model '{model.name}' (hash {model.hash[:12]}…): "
+                    f"{', '.join(stale)} differ; run: servosizer generate"
+                    + (f" --model {model_path}" if model_path else "")
+                    + f" --out {target}"
+                )
+            click.echo(f"{target}: up to date with model '{model.name}' (hash {model.hash[:12]}…)")
+            return
+        start = time.perf_counter()
+        generated, timings = build.generate(model, target, build=not no_compile)
+        total = time.perf_counter() - start
+    except (ModelError, build.GeneratorVersionError, RuntimeError) as error:
+        fail(str(error))
+    ops = ", ".join(f"{s.name} {s.n_operations}" for s in generated.signatures)
+    click.echo(f"generated {len(generated.files)} files for model '{model.name}' in {target}")
+    click.echo(f"operations per sample: {ops}")
+    detail = ", ".join(f"{k[:-2]} {v:.2f} s" for k, v in timings.items())
+    click.echo(f"time: {total:.2f} s ({detail})")
+
+
+def _load_machine(model_path: str | None, code_dir: str | None) -> Machine:
+    try:
+        return Machine.load(model_path, code_dir)
+    except (ModelError, StaleCodeError) as error:
+        fail(str(error))
+        raise  # unreachable
+
+
+@main.command()
+@click.argument("states", type=click.Path(exists=True, dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="Output CSV.")
+@model_option
+@code_dir_option
+def kinematics(states: str, output: str, model_path: str | None, code_dir: str | None) -> None:
+    """Direct kinematics of every row of STATES (columns q_s1 … q_th6)."""
+    machine = _load_machine(model_path, code_dir)
+    try:
+        table = read_table(states)
+        q = table.columns([f"q_{n}" for n in Q_NAMES])
+        result = machine.direct_kinematics(q)
+    except KinematicsError as error:
+        fail(_row_message(error, states))
+    except TableError as error:
+        fail(str(error))
+    names = ["theta1", "beta", "alpha", "psi", "phi1", "phi2", "phi3", *POSE_NAMES, "cond_arm", "cond_wrist"]
+    values = np.stack([result[n] for n in names], axis=1)
+    write_table_atomically(output, *extend_table(table, names, values))
+    click.echo(f"wrote {len(table.rows)} rows to {output}")
+
+
+@main.command()
+@click.argument("poses", type=click.Path(exists=True, dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="Output CSV.")
+@model_option
+@code_dir_option
+def ik(poses: str, output: str, model_path: str | None, code_dir: str | None) -> None:
+    """Inverse kinematics of every row of POSES (columns tcp_x, tcp_y, tcp_z, r11 … r33).
+
+    Returns q on the model's branch: the arm's branch holds the home pose;
+    of the wrist's two solutions the one whose theta5 has the sign of
+    branches.wrist_theta5_sign (theta5 > 0 for the reference model), with
+    theta4 and theta6 in (-180, 180] degrees.
+    """
+    machine = _load_machine(model_path, code_dir)
+    try:
+        table = read_table(poses)
+        pose = table.columns(list(POSE_NAMES))
+        result = machine.inverse_kinematics(pose)
+    except KinematicsError as error:
+        fail(_row_message(error, poses))
+    except TableError as error:
+        fail(str(error))
+    names = [f"q_{n}" for n in Q_NAMES]
+    values = np.stack([result[n] for n in Q_NAMES], axis=1)
+    write_table_atomically(output, *extend_table(table, names, values))
+    click.echo(f"wrote {len(table.rows)} rows to {output}")
+
+
+@main.command()
+@model_option
+@code_dir_option
+@click.option("--rate-hz", default=1000.0, show_default=True, help="Sample rate of the motion.")
+def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
+    """The reference task: each actuator's stroke, peak speed and acceleration, and its motor's speed."""
+    from .drives import motor_rates
+    from .trajectory import reference_task
+
+    machine = _load_machine(model_path, code_dir)
+    console = Console()
+    try:
+        for name, move in reference_task().items():
+            motion = move.actuator_motion(machine, rate_hz, check_ranges=False)
+            for violation in machine.range_violations(motion.q):
+                console.print(
+                    f"[bold red]warning[/]: {name} profile leaves a range at t = {motion.t[violation.sample]:.3f} s: "
+                    f"{violation}"
+                )
+            motor_speed = motor_rates(machine.model, motion.qd)
+            motor_accel = motor_rates(machine.model, motion.qdd)
+            profile = move.profile
+            table = RichTable(
+                title=f"reference task, {name} profile: {move.length_m:.3f} m in {profile.duration:.3f} s, "
+                f"peak {profile.peak_speed:.3f} m/s at {move.acceleration_m_s2} m/s²",
+                title_justify="left",
+            )
+            for column in ("actuator", "unit", "min", "max", "stroke", "peak |speed|", "peak |accel|",
+                           "motor peak |speed| rad/s", "motor peak |accel| rad/s²"):
+                table.add_column(column, justify="right")
+            for k, q_name in enumerate(Q_NAMES):
+                unit = "m" if k < 3 else "rad"
+                q = motion.q[:, k]
+                table.add_row(
+                    q_name,
+                    unit,
+                    f"{q.min():.4f}",
+                    f"{q.max():.4f}",
+                    f"{q.max() - q.min():.4f}",
+                    f"{np.abs(motion.qd[:, k]).max():.4f}",
+                    f"{np.abs(motion.qdd[:, k]).max():.4f}",
+                    f"{np.abs(motor_speed[:, k]).max():.1f}",
+                    f"{np.abs(motor_accel[:, k]).max():.0f}",
+                )
+            console.print(table)
+    except KinematicsError as error:
+        fail(str(error))
+
+
+@main.command()
+@model_option
+@code_dir_option
+@click.option("--samples", default=1_000_000, show_default=True, help="Samples per timed call.")
+@click.option("--repeats", default=3, show_default=True, help="Timed repetitions (the best is reported).")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Also write the figures as JSON.")
+def bench(model_path: str | None, code_dir: str | None, samples: int, repeats: int, json_path: str | None) -> None:
+    """Benchmark the compiled kinematics against NumPy-lambdified SymPy, in one run."""
+    from .bench import run_benchmark
+
+    machine = _load_machine(model_path, code_dir)
+    run_benchmark(machine, samples, repeats, json_path)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,262 @@
+"""The runtime API: a model with its compiled code, evaluated over batches of samples.
+
+>>> machine = Machine.load()                 # the shipped reference model
+>>> result = machine.direct_kinematics(q)    # q: (N, 6) array
+>>> result["tcp_x"], result.array           # named columns, or the (N, m) array
+
+Every method checks its samples (NaN, ranges, reachability, conditioning)
+unless ``check=False``, and raises a :class:`~servosizer.checks.KinematicsError`
+that names the first bad sample.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+
+import numpy as np
+
+from . import checks
+from .library import CompiledFunction, ModelLibrary, load_library
+from .model import Model, load_model
+
+Q_NAMES = ("s1", "s2", "s3", "th4", "th5", "th6")
+JOINT_NAMES = ("theta1", "beta", "alpha", "th4", "th5", "th6")
+POSE_NAMES = ("tcp_x", "tcp_y", "tcp_z", "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33")
+BODY_NAMES = (
+    "column",
+    "yoke",
+    "outrigger",
+    "carrier",
+    "cylinder1",
+    "rod1",
+    "cylinder2",
+    "rod2",
+    "cylinder3",
+    "rod3",
+    "link4",
+    "link5",
+    "link6",
+    "payload",
+)
+
+
+class Result(Mapping[str, np.ndarray]):
+    """Named columns over samples: ``result[name]`` is an (N,) array, ``array`` the (N, m) array."""
+
+    def __init__(self, array: np.ndarray, names: tuple[str, ...]) -> None:
+        self.array = array
+        self.names = names
+        self._index = {name: k for k, name in enumerate(names)}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.array[..., self._index[name]]
+        except ValueError:
+            raise KeyError(name) from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    def vector(self, prefix: str, suffixes: tuple[str, ...] = ("x", "y", "z")) -> np.ndarray:
+        """Stack ``prefix + suffix`` columns into an (N, k) array."""
+        return np.stack([self[prefix + s] for s in suffixes], axis=-1)
+
+    def rotation(self, prefix: str = "") -> np.ndarray:
+        """The (N, 3, 3) rotation stored as ``prefix + r11 … r33``."""
+        flat = np.stack([self[f"{prefix}r{i}{j}"] for i in range(1, 4) for j in range(1, 4)], axis=-1)
+        return flat.reshape(*flat.shape[:-1], 3, 3)
+
+
+def _as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 1:
+        a = a[None, :]
+    if a.ndim != 2 or a.shape[1] != width:
+        raise ValueError(f"{name} must have shape (N, {width}), got {np.shape(x)}")
+    return a
+
+
+class Machine:
+    """A validated model and its compiled library."""
+
+    def __init__(self, model: Model, library: ModelLibrary) -> None:
+        self.model = model
+        self.library = library
+        self.limits = model.limits()
+        self.condition_max = model.spec.singularity.condition_number_max
+
+    @classmethod
+    def load(cls, model_path: str | Path | None = None, code_dir: str | Path | None = None) -> Machine:
+        """Load a model file (default: the shipped reference) and its compiled code."""
+        model = load_model(model_path)
+        if code_dir is None and model_path is not None:
+            candidate = default_code_dir(Path(model_path))
+            # A copy of the shipped model needs no code of its own.
+            if candidate.exists() or not _matches_bundled(model):
+                code_dir = candidate
+        return cls(model, load_library(model, code_dir))
+
+    def function(self, name: str) -> CompiledFunction:
+        return self.library[name]
+
+    # -- direct kinematics ---------------------------------------------------------
+    def direct_kinematics(
+        self, q: np.ndarray, check: bool = True, threads: int | None = None, check_ranges: bool = True
+    ) -> Result:
+        """Passive joints (rad), TCP position (m) and rotation, conditioning, from q (N, 6).
+
+        ``check_ranges=False`` keeps every other check but lets coordinates
+        leave their ranges (see :meth:`range_violations`).
+        """
+        q = _as_samples(q, 6, "q")
+        function = self.function("direct_kinematics")
+        if check:
+            checks.check_finite("q", q, Q_NAMES)
+            if check_ranges:
+                checks.check_ranges({n: q[:, k] for k, n in enumerate(Q_NAMES)}, self.limits)
+        result = Result(function(q, threads=threads), function.info.outputs)
+        if check:
+            self.check_direct(result, check_ranges)
+        return result
+
+    def range_violations(self, q: np.ndarray) -> list[checks.RangeLimitError]:
+        """Every actuated and passive coordinate that leaves its range along q (N, 6)."""
+        q = _as_samples(q, 6, "q")
+        result = self.direct_kinematics(q, check=False)
+        values = {n: q[:, k] for k, n in enumerate(Q_NAMES)}
+        values.update({n: result[n] for n in ("theta1", "beta", "alpha")})
+        return checks.range_violations(values, self.limits)
+
+    def check_direct(self, result: Result, check_ranges: bool = True) -> None:
+        checks.check_discriminants(
+            {
+                "disc_lever": (result["disc_lever"], "stroke s1 cannot reach the lever pin L"),
+                "disc_triangle": (
+                    result["disc_triangle"],
+                    "strokes s2, s3 cannot be assembled: the spheres about A, B and D do not meet",
+                ),
+                "disc_alpha": (result["disc_alpha"], "the outrigger cannot reach the triangle vertex P"),
+            }
+        )
+        if check_ranges:
+            checks.check_ranges({n: result[n] for n in ("theta1", "beta", "alpha")}, self.limits)
+        checks.check_conditioning(
+            {
+                "cond_arm": (result["cond_arm"], "the arm's loop Jacobian d(s1,s2,s3)/d(theta1,beta,alpha)"),
+                "cond_wrist": (result["cond_wrist"], "the wrist Jacobian (theta5 near 0)"),
+            },
+            self.condition_max,
+        )
+        checks.check_outputs_finite("direct kinematics", result.array, result.names)
+
+    def body_poses(self, q: np.ndarray, check: bool = True, threads: int | None = None) -> Result:
+        """Every body's rotation, origin and centre of mass (world), from q (N, 6)."""
+        q = _as_samples(q, 6, "q")
+        if check:
+            self.direct_kinematics(q, threads=threads)
+        function = self.function("body_poses")
+        return Result(function(q, threads=threads), function.info.outputs)
+
+    def body_motion(
+        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, check: bool = True, threads: int | None = None
+    ) -> Result:
+        """Every body's angular velocity and acceleration, origin and centre-of-mass velocity and acceleration."""
+        q, qd, qdd = (_as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+        if check:
+            checks.check_finite("qd", qd, tuple(f"qd_{n}" for n in Q_NAMES))
+            checks.check_finite("qdd", qdd, tuple(f"qdd_{n}" for n in Q_NAMES))
+            self.direct_kinematics(q, threads=threads)
+        function = self.function("body_motion")
+        return Result(function(q, qd, qdd, threads=threads), function.info.outputs)
+
+    # -- inverse kinematics --------------------------------------------------------
+    def inverse_kinematics(
+        self, pose: np.ndarray, check: bool = True, threads: int | None = None, check_ranges: bool = True
+    ) -> Result:
+        """q on the model's branch from TCP poses (N, 12): position, rotation row-major.
+
+        The wrist's two solutions differ in the sign of theta5; the one with
+        the sign of ``branches.wrist_theta5_sign`` is returned, theta4 and
+        theta6 in (-pi, pi].
+        """
+        pose = _as_samples(pose, 12, "pose")
+        if check:
+            self._check_pose(pose)
+        function = self.function("inverse_kinematics")
+        result = Result(function(pose, threads=threads), function.info.outputs)
+        if check:
+            self._check_inverse(result, check_ranges)
+        return result
+
+    def _check_pose(self, pose: np.ndarray) -> None:
+        checks.check_finite("pose", pose, POSE_NAMES)
+        checks.check_rotations(pose[:, 3:].reshape(-1, 3, 3))
+
+    def _check_inverse(self, result: Result, check_ranges: bool) -> None:
+        checks.check_discriminants(
+            {
+                "disc_alpha": (result["disc_alpha"], "the wrist centre is out of the outrigger's height reach"),
+                "disc_beta": (result["disc_beta"], "the wrist centre is out of the arm's horizontal reach"),
+            }
+        )
+        checks.check_conditioning(
+            {"cond_wrist": (result["cond_wrist"], "the wrist Jacobian (theta5 near 0)")}, self.condition_max
+        )
+        q = result.vector("", Q_NAMES)
+        if check_ranges:
+            checks.check_ranges({n: result[n] for n in ("theta1", "beta", "alpha")}, self.limits)
+            checks.check_ranges({n: q[:, k] for k, n in enumerate(Q_NAMES)}, self.limits)
+        self.check_direct(self.direct_kinematics(q, check=False), check_ranges)
+
+    def inverse_kinematics_motion(
+        self,
+        pose: np.ndarray,
+        twist: np.ndarray,
+        twist_rate: np.ndarray,
+        check: bool = True,
+        threads: int | None = None,
+        check_ranges: bool = True,
+    ) -> Result:
+        """(q, qd, qdd) from TCP pose (N, 12), twist (v, omega) and its rate (a, omegad), world axes."""
+        pose = _as_samples(pose, 12, "pose")
+        twist = _as_samples(twist, 6, "twist")
+        twist_rate = _as_samples(twist_rate, 6, "twist_rate")
+        if check:
+            self._check_pose(pose)
+            checks.check_finite("twist", twist, ("v_x", "v_y", "v_z", "omega_x", "omega_y", "omega_z"))
+            checks.check_finite("twist rate", twist_rate, ("a_x", "a_y", "a_z", "omegad_x", "omegad_y", "omegad_z"))
+            self.inverse_kinematics(pose, threads=threads, check_ranges=check_ranges)
+        function = self.function("inverse_kinematics_motion")
+        result = Result(function(pose, twist, twist_rate, threads=threads), function.info.outputs)
+        if check:
+            checks.check_outputs_finite("inverse kinematics", result.array, result.names)
+        return result
+
+    def joint_to_actuator_motion(
+        self, joints: np.ndarray, joints_d: np.ndarray, joints_dd: np.ndarray, check: bool = True
+    ) -> Result:
+        """(q, qd, qdd) from the serial joints (theta1, beta, alpha, th4, th5, th6) and their derivatives."""
+        arrays = [_as_samples(x, 6, n) for x, n in ((joints, "joints"), (joints_d, "joints_d"), (joints_dd, "joints_dd"))]
+        if check:
+            for array, prefix in zip(arrays, ("", "jd_", "jdd_"), strict=True):
+                checks.check_finite("joints", array, tuple(prefix + n for n in JOINT_NAMES))
+            checks.check_ranges({n: arrays[0][:, k] for k, n in enumerate(JOINT_NAMES)}, self.limits)
+        function = self.function("joint_to_actuator_motion")
+        result = Result(function(*arrays), function.info.outputs)
+        if check:
+            q = result.vector("q_", Q_NAMES)
+            self.direct_kinematics(q)
+        return result
+
+
+def _matches_bundled(model: Model) -> bool:
+    return load_model(None).hash == model.hash
+
+
+def default_code_dir(model_path: Path) -> Path:
+    """Where ``servosizer generate --model FILE`` puts a user model's code by default."""
+    return model_path.with_name(model_path.stem + ".generated")
