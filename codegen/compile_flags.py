@@ -4,8 +4,15 @@ This file imports nothing, so that setup.py can read it before anything is insta
 """
 
 #: -fno-math-errno lets sqrt vectorise; -fopenmp-simd honours `#pragma omp simd`
-#: without an OpenMP runtime; no -ffast-math, so results stay IEEE and equal the scalar path.
-CFLAGS = ["-O3", "-fPIC", "-fno-math-errno", "-fopenmp-simd", "-fvisibility=hidden", "-std=c11"]
+#: without an OpenMP runtime. No -ffast-math: results stay IEEE and equal the scalar path.
+CFLAGS = [
+    "-O3",
+    "-fPIC",
+    "-fno-math-errno",
+    "-fopenmp-simd",
+    "-fvisibility=hidden",
+    "-std=c11",
+]
 #: libmvec supplies the vector sin, cos, atan2 that the kernels call.
 LIBRARIES = ["mvec", "m"]
 #: The C files of one generated model, in link order.

@@ -33,8 +33,9 @@ _BINARY = {
     ca.OP_POW: "pow({a},{b})",
     ca.OP_CONSTPOW: "pow({a},{b})",
     ca.OP_ATAN2: "atan2({a},{b})",
-    ca.OP_FMIN: "fmin({a},{b})",
-    ca.OP_FMAX: "fmax({a},{b})",
+    # Selects, not fmin/fmax, so that gcc vectorises them (they differ from fmin/fmax only for NaN).
+    ca.OP_FMIN: "({a}<{b}?{a}:{b})",
+    ca.OP_FMAX: "({a}>{b}?{a}:{b})",
     ca.OP_LT: "(double)({a}<{b})",
     ca.OP_LE: "(double)({a}<={b})",
     ca.OP_EQ: "(double)({a}=={b})",
@@ -57,7 +58,10 @@ _UNARY = {
     ca.OP_SIGN: "({a}<0?-1.:({a}>0?1.:{a}))",
     ca.OP_NOT: "(double)(!{a})",
     ca.OP_SIN: "sin({a})",
-    ca.OP_COS: "cos({a})",
+    # cos(x + 0.0) keeps gcc from fusing sin(x) and cos(x) into a sincos call, which has no
+    # SIMD variant and blocks vectorisation; x + 0.0 is not folded under IEEE rules, and cos is
+    # even, so the value is that of cos(x) for every x.
+    ca.OP_COS: "cos({a}+0.0)",
     ca.OP_TAN: "tan({a})",
     ca.OP_ASIN: "asin({a})",
     ca.OP_ACOS: "acos({a})",

@@ -328,11 +328,11 @@ def derive_direct(model: Model) -> DirectKinematics:
     uB = (P_C - B) / s3
     m11, m12 = chain.let("jac_s2_beta", uA.dot(dP_dbeta)), chain.let("jac_s2_alpha", uA.dot(dP_dalpha))
     m21, m22 = chain.let("jac_s3_beta", uB.dot(dP_dbeta)), chain.let("jac_s3_alpha", uB.dot(dP_dalpha))
-    frob = chain.let("jac_tri_frob", m11**2 + m12**2 + m21**2 + m22**2)
-    det = chain.let("jac_tri_det", m11 * m22 - m12 * m21)
-    gap = chain.let("jac_tri_gap", sp.sqrt(sp.Max(frob**2 - 4 * det**2, 0)))
-    sig_max = chain.let("jac_tri_smax", sp.sqrt((frob + gap) / 2))
-    sig_min = chain.let("jac_tri_smin", sp.Abs(det) / sig_max)
+    # Singular values of a 2x2 matrix in closed form: Q + R and |Q - R|.
+    q_sv = chain.let("jac_tri_q", sp.sqrt(((m11 + m22) / 2) ** 2 + ((m21 - m12) / 2) ** 2))
+    r_sv = chain.let("jac_tri_r", sp.sqrt(((m11 - m22) / 2) ** 2 + ((m21 + m12) / 2) ** 2))
+    sig_max = q_sv + r_sv
+    sig_min = sp.Abs(q_sv - r_sv)
     abs_j11 = sp.Abs(j11)
     cond_arm = sp.Max(abs_j11, sig_max) / sp.Min(abs_j11, sig_min)
     cos5 = sp.Abs(c5)

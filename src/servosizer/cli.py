@@ -201,8 +201,11 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
 @click.option("--repeats", default=3, show_default=True, help="Timed repetitions (the best is reported).")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Also write the figures as JSON.")
 def bench(model_path: str | None, code_dir: str | None, samples: int, repeats: int, json_path: str | None) -> None:
-    """Benchmark the compiled kinematics against NumPy-lambdified SymPy, in one run."""
-    from .bench import run_benchmark
+    """Benchmark the compiled kinematics against NumPy-lambdified SymPy and CasADi's map, in one run."""
+    try:
+        from servosizer_codegen.bench import run_benchmark
+    except ImportError as error:  # pragma: no cover - depends on the install
+        fail(f"the benchmark needs SymPy and CasADi for its baselines: pip install 'servosizer[codegen]' ({error})")
 
     machine = _load_machine(model_path, code_dir)
     run_benchmark(machine, samples, repeats, json_path)

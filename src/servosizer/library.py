@@ -125,7 +125,7 @@ class CompiledFunction:
         if threads <= 1 or n < PARALLEL_MIN_SAMPLES:
             status = [run(0, n)]
         else:
-            edges = np.linspace(0, n, threads + 1).astype(int)
+            edges = [int(e) for e in np.linspace(0, n, threads + 1)]
             with ThreadPoolExecutor(threads) as pool:
                 status = list(pool.map(run, edges[:-1], edges[1:]))
         if any(status):
