@@ -67,7 +67,9 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
         row: dict[str, float] = {"operations_per_sample": function.info.operations}
         row["c_1core_ns"] = best_time(lambda f=function, a=args_f: f(*a, threads=1), repeats) / samples * 1e9
         row["c_2core_ns"] = best_time(lambda f=function, a=args_f: f(*a, threads=2), repeats) / samples * 1e9
-        row["c_1core_rowmajor_in_ns"] = best_time(lambda f=function, a=args_c: f(*a, threads=1), repeats) / samples * 1e9
+        row["c_1core_rowmajor_in_ns"] = (
+            best_time(lambda f=function, a=args_c: f(*a, threads=1), repeats) / samples * 1e9
+        )
         row["casadi_c_per_sample_ns"] = (
             best_time(lambda f=function, a=args_f: f(*a, threads=1, scalar=True), repeats) / samples * 1e9
         )
@@ -84,7 +86,9 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
         row["output_bytes_per_sample"] = 8 * len(function.info.outputs)
         row["output_gb_s_1core"] = row["output_bytes_per_sample"] / row["c_1core_ns"]
         figures[name] = row
-    table = Table(title=f"ns per sample, N = {samples:,} (best of {repeats}); CasADi map on {min(MAP_SAMPLES, samples):,}")
+    table = Table(
+        title=f"ns per sample, N = {samples:,} (best of {repeats}); CasADi map on {min(MAP_SAMPLES, samples):,}"
+    )
     columns = list(next(iter(figures.values())).keys())
     table.add_column("function")
     for column in columns:

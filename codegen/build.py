@@ -6,7 +6,6 @@ import json
 import os
 import shutil
 import subprocess
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +14,7 @@ import casadi as ca
 import sympy as sp
 
 import servosizer
+from servosizer.files import write_text_atomically
 from servosizer.model import Model
 
 from . import compile_flags
@@ -43,8 +43,7 @@ def check_versions() -> None:
     if wrong:
         detail = ", ".join(f"{k} {v} (pinned {PINNED[k]})" for k, v in wrong.items())
         raise GeneratorVersionError(
-            f"generator versions differ from the pins: {detail}; "
-            "install them with: pip install -e '.[codegen]'"
+            f"generator versions differ from the pins: {detail}; install them with: pip install -e '.[codegen]'"
         )
 
 
@@ -74,9 +73,7 @@ def function_specs(model: Model) -> list[FunctionSpec]:
 
 
 def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
-    return [
-        chain_function(spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs]) for spec in specs
-    ]
+    return [chain_function(spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs]) for spec in specs]
 
 
 def generate_sources(model: Model) -> Generated:
@@ -95,9 +92,7 @@ def generate_sources(model: Model) -> Generated:
             {
                 "name": spec.name,
                 "doc": spec.doc,
-                "inputs": [
-                    {"name": block, "elements": [s.name for s in symbols]} for block, symbols in spec.inputs
-                ],
+                "inputs": [{"name": block, "elements": [s.name for s in symbols]} for block, symbols in spec.inputs],
                 "outputs": [name for name, _ in spec.outputs],
                 "operations": n_ops,
             }
@@ -118,15 +113,6 @@ def generate_sources(model: Model) -> Generated:
         MANIFEST: manifest_json + "\n",
     }
     return Generated(files, signatures, seconds)
-
-
-def write_atomically(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, prefix=f".{path.name}.") as handle:
-        handle.write(text)
-        temporary = Path(handle.name)
-    temporary.chmod(0o644)
-    os.replace(temporary, path)
 
 
 def stale_files(generated: Generated, out_dir: Path) -> list[str]:
@@ -171,7 +157,7 @@ def generate(model: Model, out_dir: Path, build: bool = True) -> tuple[Generated
     timings["derive_s"] = generated.seconds_derive
     timings["generate_s"] = time.perf_counter() - start
     for name in stale_files(generated, out_dir):
-        write_atomically(out_dir / name, generated.files[name])
+        write_text_atomically(out_dir / name, generated.files[name])
     if build:
         start = time.perf_counter()
         compile_library(out_dir)

@@ -78,7 +78,22 @@ _UNARY = {
     ca.OP_EXPM1: "expm1({a})",
 }
 #: libm functions declared with SIMD variants (glibc's libmvec provides them).
-SIMD_UNARY = ("sin", "cos", "tan", "asin", "acos", "atan", "exp", "log", "sinh", "cosh", "tanh", "erf", "log1p", "expm1")
+SIMD_UNARY = (
+    "sin",
+    "cos",
+    "tan",
+    "asin",
+    "acos",
+    "atan",
+    "exp",
+    "log",
+    "sinh",
+    "cosh",
+    "tanh",
+    "erf",
+    "log1p",
+    "expm1",
+)
 SIMD_BINARY = ("atan2", "pow", "hypot")
 
 
@@ -212,7 +227,9 @@ def _entry(function: ca.Function, scalar: bool) -> str:
             [f"  double arg{b}[{sizes[b]}];" for b in range(n_in)]
             + [
                 f"  double res0[{n_out}];",
-                f"  const double* arg[{max(function.sz_arg(), 1)}] = {{" + ", ".join(f"arg{b}" for b in range(n_in)) + "};",
+                f"  const double* arg[{max(function.sz_arg(), 1)}] = {{"
+                + ", ".join(f"arg{b}" for b in range(n_in))
+                + "};",
                 f"  double* res[{max(function.sz_res(), 1)}] = {{res0}};",
                 f"  long long iw[{max(function.sz_iw(), 1)}];",
                 f"  double w[{max(function.sz_w(), 1)}];",
@@ -280,9 +297,7 @@ SS_EXPORT int ss_{name}{suffix}(const double* const* in, const long* in_sample_s
 
 
 def _scalar_declaration(function: ca.Function) -> str:
-    return (
-        f"int {function.name()}(const double** arg, double** res, long long* iw, double* w, int mem);"
-    )
+    return f"int {function.name()}(const double** arg, double** res, long long* iw, double* w, int mem);"
 
 
 def _manifest_c(manifest_json: str) -> str:

@@ -50,7 +50,7 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
     dk = derive_direct(model)
     chain = dk.chain
     q_block = [("q", list(dk.q))]
-    motion_blocks = q_block + [("qd", list(dk.qd)), ("qdd", list(dk.qdd))]
+    motion_blocks = [*q_block, ("qd", list(dk.qd)), ("qdd", list(dk.qdd))]
 
     direct = FunctionSpec(
         "direct_kinematics",

@@ -78,7 +78,7 @@ def home_branches(model: Model) -> Branches:
     # a c + b s = r is solved as c = (a u - b w)/R, s = (b u + a w)/R with w = sigma sqrt(1-u^2);
     # at angle 0, w = -b/R, so sigma = sign(-b).
     b_theta1 = e[1] * lever[0] - e[0] * lever[1]
-    e1, e2, e3 = _trilateration_axes_numeric(a, b, d)
+    e3 = _trilateration_axes_numeric(a, b, d)[2]
     p_home = d + p_o
     r_home = w_o[0]
     b_beta = d[1] * r_home - d[0] * w_o[1]

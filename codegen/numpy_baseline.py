@@ -34,7 +34,7 @@ def numpy_source(spec: FunctionSpec) -> str:
 def numpy_function(spec: FunctionSpec) -> Callable[..., np.ndarray]:
     """Compile the NumPy source; the returned callable works through the samples in chunks."""
     namespace: dict[str, object] = {"numpy": np, "functools": functools}
-    exec(compile(numpy_source(spec), f"<numpy:{spec.name}>", "exec"), namespace)  # noqa: S102
+    exec(compile(numpy_source(spec), f"<numpy:{spec.name}>", "exec"), namespace)
     kernel = namespace[spec.name]
 
     def evaluate(*blocks: np.ndarray) -> np.ndarray:

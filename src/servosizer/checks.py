@@ -69,8 +69,7 @@ def check_finite(name: str, values: np.ndarray, columns: tuple[str, ...], offset
     sample, count = _first(row_bad)
     column = columns[int(np.flatnonzero(~finite[sample])[0])]
     raise InvalidInputError(
-        f"sample {sample + offset}: input {column} of {name} is {values[sample, columns.index(column)]}"
-        + _more(count),
+        f"sample {sample + offset}: input {column} of {name} is {values[sample, columns.index(column)]}" + _more(count),
         sample + offset,
         column,
     )
@@ -102,9 +101,7 @@ def range_violations(
     return found
 
 
-def check_ranges(
-    values: Mapping[str, np.ndarray], limits: Mapping[str, tuple[float, float]], offset: int = 0
-) -> None:
+def check_ranges(values: Mapping[str, np.ndarray], limits: Mapping[str, tuple[float, float]], offset: int = 0) -> None:
     """Refuse coordinates outside the model's ranges."""
     found = range_violations(values, limits, offset)
     if found:

@@ -21,7 +21,11 @@ EXPECTED_ERRORS = (ModelError, KinematicsError, StaleCodeError, TableError)
 DEFAULT_GENERATED = Path("generated") / "reference"
 
 model_option = click.option(
-    "--model", "model_path", type=click.Path(dir_okay=False), default=None, help="Model file (default: the shipped reference model)."
+    "--model",
+    "model_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Model file (default: the shipped reference model).",
 )
 code_dir_option = click.option(
     "--code-dir",
@@ -37,7 +41,8 @@ def fail(message: str) -> None:
 
 
 def _row_message(error: KinematicsError, path: str) -> str:
-    return f"{path}: row {error.sample + 1} (line {error.sample + 2}): {error}"
+    detail = str(error).removeprefix(f"sample {error.sample}: ")
+    return f"{path}: row {error.sample + 1} (line {error.sample + 2}): {detail}"
 
 
 @click.group()
@@ -48,7 +53,9 @@ def main() -> None:
 
 @main.command()
 @model_option
-@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None, help="Directory for the generated code.")
+@click.option(
+    "--out", "out_dir", type=click.Path(file_okay=False), default=None, help="Directory for the generated code."
+)
 @click.option("--check", is_flag=True, help="Exit non-zero if the generated code is stale; write nothing.")
 @click.option("--no-compile", is_flag=True, help="Write the C files but do not compile them.")
 def generate(model_path: str | None, out_dir: str | None, check: bool, no_compile: bool) -> None:
@@ -172,8 +179,17 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
                 f"peak {profile.peak_speed:.3f} m/s at {move.acceleration_m_s2} m/s²",
                 title_justify="left",
             )
-            for column in ("actuator", "unit", "min", "max", "stroke", "peak |speed|", "peak |accel|",
-                           "motor peak |speed| rad/s", "motor peak |accel| rad/s²"):
+            for column in (
+                "actuator",
+                "unit",
+                "min",
+                "max",
+                "stroke",
+                "peak |speed|",
+                "peak |accel|",
+                "motor peak |speed| rad/s",
+                "motor peak |accel| rad/s²",
+            ):
                 table.add_column(column, justify="right")
             for k, q_name in enumerate(Q_NAMES):
                 unit = "m" if k < 3 else "rad"
@@ -199,7 +215,9 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
 @code_dir_option
 @click.option("--samples", default=1_000_000, show_default=True, help="Samples per timed call.")
 @click.option("--repeats", default=3, show_default=True, help="Timed repetitions (the best is reported).")
-@click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Also write the figures as JSON.")
+@click.option(
+    "--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Also write the figures as JSON."
+)
 def bench(model_path: str | None, code_dir: str | None, samples: int, repeats: int, json_path: str | None) -> None:
     """Benchmark the compiled kinematics against NumPy-lambdified SymPy and CasADi's map, in one run."""
     try:

@@ -25,6 +25,8 @@ LIBRARY_NAME = "libservosizer_model.so"
 BUNDLED_MODULE = "servosizer._reference_lib"
 #: Below this many samples a call stays on one thread.
 PARALLEL_MIN_SAMPLES = 20_000
+#: Samples per block of the generated kernels (codegen.emit_c.BLOCK).
+ALIGN = 64
 
 _c_long_p = ctypes.POINTER(ctypes.c_long)
 _c_double_p = ctypes.POINTER(ctypes.c_double)
@@ -87,7 +89,9 @@ class CompiledFunction:
         """
         info = self.info
         if len(inputs) != len(info.inputs):
-            raise TypeError(f"{info.name} takes {len(info.inputs)} input arrays ({', '.join(n for n, _ in info.inputs)})")
+            raise TypeError(
+                f"{info.name} takes {len(info.inputs)} input arrays ({', '.join(n for n, _ in info.inputs)})"
+            )
         single = all(np.ndim(x) == 1 for x in inputs)
         arrays = []
         for (block, elements), x in zip(info.inputs, inputs, strict=True):
@@ -95,7 +99,9 @@ class CompiledFunction:
             if a.ndim == 1:
                 a = a[None, :]
             if a.ndim != 2 or a.shape[1] != len(elements):
-                raise ValueError(f"{info.name}: input '{block}' must have shape (N, {len(elements)}), got {np.shape(x)}")
+                raise ValueError(
+                    f"{info.name}: input '{block}' must have shape (N, {len(elements)}), got {np.shape(x)}"
+                )
             if a.strides[0] % 8 or a.strides[1] % 8:
                 a = np.ascontiguousarray(a)
             arrays.append(a)
@@ -118,14 +124,23 @@ class CompiledFunction:
         def run(start: int, stop: int) -> int:
             pointers = (ctypes.c_void_p * k)(*[b + 8 * start * s for b, s in zip(bases, sample_strides, strict=True)])
             return function(
-                pointers, sample_strides, elem_strides, out.ctypes.data + 8 * start * out_sample, out_sample, out_elem, stop - start
+                pointers,
+                sample_strides,
+                elem_strides,
+                out.ctypes.data + 8 * start * out_sample,
+                out_sample,
+                out_elem,
+                stop - start,
             )
 
         threads = default_threads() if threads is None else threads
         if threads <= 1 or n < PARALLEL_MIN_SAMPLES:
             status = [run(0, n)]
         else:
-            edges = [int(e) for e in np.linspace(0, n, threads + 1)]
+            # Split on multiples of the kernels' block so that every sample meets the same
+            # vector lanes whatever the thread count: results are bitwise independent of it.
+            edges = [min(n, int(e) // ALIGN * ALIGN) for e in np.linspace(0, n, threads + 1)]
+            edges[-1] = n
             with ThreadPoolExecutor(threads) as pool:
                 status = list(pool.map(run, edges[:-1], edges[1:]))
         if any(status):
@@ -193,7 +208,9 @@ def load_library(model: Model, code_dir: str | Path | None = None) -> ModelLibra
         path = bundled_library_path()
     if path is None or not path.exists():
         where = str(path) if path else BUNDLED_MODULE
-        raise StaleCodeError(f"no compiled code for model '{model.name}' at {where}; {regenerate_hint(model, code_dir)}")
+        raise StaleCodeError(
+            f"no compiled code for model '{model.name}' at {where}; {regenerate_hint(model, code_dir)}"
+        )
     library = ModelLibrary(path)
     if library.model_hash != model.hash:
         raise StaleCodeError(

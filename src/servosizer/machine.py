@@ -240,7 +240,9 @@ class Machine:
         self, joints: np.ndarray, joints_d: np.ndarray, joints_dd: np.ndarray, check: bool = True
     ) -> Result:
         """(q, qd, qdd) from the serial joints (theta1, beta, alpha, th4, th5, th6) and their derivatives."""
-        arrays = [_as_samples(x, 6, n) for x, n in ((joints, "joints"), (joints_d, "joints_d"), (joints_dd, "joints_dd"))]
+        arrays = [
+            _as_samples(x, 6, n) for x, n in ((joints, "joints"), (joints_d, "joints_d"), (joints_dd, "joints_dd"))
+        ]
         if check:
             for array, prefix in zip(arrays, ("", "jd_", "jdd_"), strict=True):
                 checks.check_finite("joints", array, tuple(prefix + n for n in JOINT_NAMES))

@@ -60,8 +60,7 @@ def check_inertia(diagonal: list[float], products: list[float]) -> None:
     a, b, c = principal
     if a + b < c - tolerance:
         raise ValueError(
-            "inertia breaks the triangle inequality: principal moments "
-            f"{principal.tolist()} have I1 + I2 < I3"
+            f"inertia breaks the triangle inequality: principal moments {principal.tolist()} have I1 + I2 < I3"
         )
 
 
@@ -372,4 +371,6 @@ def check_geometry(spec: ModelSpec, source: str) -> None:
     # The trilateration of P must not be degenerate at home (P in the plane of A, B, D).
     normal = np.cross(b - a, d - a)
     if abs(np.dot(p_home - a, normal)) < 1e-6 * np.linalg.norm(normal) * scale:
-        fail("points.P_outrigger_m", "at the home pose P lies in the plane of A, B and D: the triangle loop is singular")
+        fail(
+            "points.P_outrigger_m", "at the home pose P lies in the plane of A, B and D: the triangle loop is singular"
+        )

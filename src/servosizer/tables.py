@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import csv
 import io
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from .files import write_text_atomically
 
 
 class TableError(ValueError):
@@ -62,23 +62,12 @@ def read_table(path: str | Path) -> Table:
 
 
 def write_table_atomically(path: str | Path, header: Sequence[str], rows: Sequence[Sequence[str]]) -> None:
-    """Write the whole file to a temporary beside it, then rename: no partial output ever."""
-    path = Path(path)
+    """Write the whole CSV at once (temporary file, then rename): no partial output ever."""
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
     writer.writerows(rows)
-    directory = path.parent if str(path.parent) else Path(".")
-    directory.mkdir(parents=True, exist_ok=True)
-    handle = tempfile.NamedTemporaryFile("w", dir=directory, delete=False, prefix=f".{path.name}.", newline="")
-    try:
-        with handle:
-            handle.write(buffer.getvalue())
-        os.chmod(handle.name, 0o644)
-        os.replace(handle.name, path)
-    except BaseException:
-        Path(handle.name).unlink(missing_ok=True)
-        raise
+    write_text_atomically(path, buffer.getvalue())
 
 
 def extend_table(table: Table, names: Sequence[str], values: np.ndarray) -> tuple[list[str], list[list[str]]]:

@@ -148,9 +148,7 @@ def _unwrap_wrist(q: np.ndarray) -> None:
         q[:, k] = np.unwrap(q[:, k])
 
 
-def synchronized_profile(
-    delta: np.ndarray, speed_limits: np.ndarray, acceleration_limits: np.ndarray
-) -> Profile:
+def synchronized_profile(delta: np.ndarray, speed_limits: np.ndarray, acceleration_limits: np.ndarray) -> Profile:
     """A unit-distance profile that moves every coordinate within its limits, all arriving together."""
     delta = np.abs(np.asarray(delta, dtype=float))
     moving = delta > 0

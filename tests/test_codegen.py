@@ -1,0 +1,159 @@
+"""The build step: generated C against SymPy, staleness, determinism, headers, user models."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from servosizer.library import StaleCodeError, load_library
+from servosizer.machine import Q_NAMES, Machine
+from servosizer.model import load_model, parse_model
+
+from .conftest import ROOT, random_states
+
+build = pytest.importorskip("servosizer_codegen.build")
+from servosizer_codegen.numpy_baseline import numpy_function  # noqa: E402
+
+GENERATED = ROOT / "generated" / "reference"
+
+
+@pytest.fixture(scope="module")
+def specs():
+    return {s.name: s for s in build.function_specs(load_model())}
+
+
+@pytest.fixture(scope="module")
+def fresh():
+    return build.generate_sources(load_model())
+
+
+def test_generated_code_is_up_to_date(fresh) -> None:
+    """Fails when generated/ is stale: the committed C must equal what the model generates now."""
+    stale = build.stale_files(fresh, GENERATED)
+    assert not stale, f"generated/reference is stale ({stale}): run 'servosizer generate'"
+
+
+def test_generation_is_deterministic_across_processes(fresh) -> None:
+    """Same model, same bytes: a process with another hash seed produces identical files."""
+    script = (
+        "import hashlib, json; from servosizer_codegen.build import generate_sources; "
+        "from servosizer.model import load_model; "
+        "g = generate_sources(load_model()); "
+        "print(json.dumps({k: hashlib.sha256(v.encode()).hexdigest() for k, v in g.files.items()}))"
+    )
+    env = dict(os.environ, PYTHONHASHSEED="12345")
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, check=True)
+    theirs = json.loads(out.stdout)
+    ours = {k: hashlib.sha256(v.encode()).hexdigest() for k, v in fresh.files.items()}
+    assert theirs == ours
+
+
+def test_headers_name_generator_model_hash_and_versions(fresh) -> None:
+    model = load_model()
+    for name in ("servosizer_batch.c", "servosizer_casadi.c"):
+        head = fresh.files[name].splitlines()[:6]
+        assert head[0].startswith("/* DO NOT EDIT")
+        assert any(f"sha256:{model.hash}" in line for line in head)
+        assert any("servosizer_codegen" in line and "CasADi 3.8.2" in line and "SymPy 1.14.0" in line for line in head)
+    manifest = json.loads(fresh.files["manifest.json"])
+    assert manifest["model_hash"] == model.hash
+    assert manifest["versions"] == build.PINNED
+
+
+def test_compiled_library_reports_the_model_hash(machine: Machine) -> None:
+    assert machine.library.model_hash == machine.model.hash
+
+
+def _inputs(machine: Machine) -> dict[str, tuple[np.ndarray, ...]]:
+    rng = np.random.default_rng(21)
+    q = random_states(machine, 300, seed=9)
+    r = machine.direct_kinematics(q)
+    pose = np.hstack([r.vector("tcp_"), r.rotation().reshape(-1, 9)])
+    joints = np.stack([r["theta1"], r["beta"], r["alpha"], *q[:, 3:].T], axis=1)
+    n = q.shape[0]
+    return {
+        "direct_kinematics": (q,),
+        "body_poses": (q,),
+        "body_motion": (q, rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))),
+        "inverse_kinematics": (pose,),
+        "inverse_kinematics_motion": (pose, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
+        "joint_to_actuator_motion": (joints, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
+    }
+
+
+def test_compiled_c_equals_the_sympy_expressions(machine: Machine, specs) -> None:
+    """Every output of every compiled function equals the SymPy chain evaluated directly (NumPy)."""
+    for name, args in _inputs(machine).items():
+        compiled = machine.function(name)(*args)
+        reference = numpy_function(specs[name])(*args)
+        assert compiled.shape == reference.shape
+        scale = np.maximum(1.0, np.abs(reference))
+        worst = np.nanmax(np.abs(compiled - reference) / scale)
+        assert worst <= 1e-12, (name, worst)
+
+
+def test_stale_code_is_refused_with_a_regeneration_hint(tmp_path: Path) -> None:
+    data = json.loads(json.dumps(load_model().spec.model_dump()))
+    data["points"]["W_outrigger_m"] = [0.95, 0.0, 0.0]
+    changed = parse_model(data, "changed.toml")
+    with pytest.raises(StaleCodeError, match=r"stale.*reinstall the package"):
+        load_library(changed)
+    with pytest.raises(StaleCodeError, match=r"servosizer generate --model changed.toml --out"):
+        load_library(changed, GENERATED)
+
+
+def test_check_flags_stale_directory(tmp_path: Path) -> None:
+    """`servosizer generate --check` exits non-zero on a stale directory and zero on the committed one."""
+    import shutil
+
+    copy = tmp_path / "reference"
+    shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("*.so"))
+    ok = subprocess.run(
+        [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)],
+        capture_output=True,
+        text=True,
+    )
+    assert ok.returncode == 0, ok.stderr
+    text = (copy / "servosizer_batch.c").read_text()
+    (copy / "servosizer_batch.c").write_text(text.replace("w1=", "w1 =", 1))
+    bad = subprocess.run(
+        [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode != 0
+    assert "stale" in bad.stderr and "servosizer_batch.c" in bad.stderr
+
+
+def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:
+    """A changed geometry regenerates into a directory of the user's choice and takes effect."""
+    source = (ROOT / "src" / "servosizer" / "data" / "reference.toml").read_text()
+    model_file = tmp_path / "longer.toml"
+    model_file.write_text(source.replace("W_outrigger_m = [0.90, 0.0, 0.0]", "W_outrigger_m = [1.00, 0.0, 0.0]"))
+    out = subprocess.run(
+        [sys.executable, "-m", "servosizer.cli", "generate", "--model", str(model_file)],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stderr
+    code_dir = tmp_path / "longer.generated"
+    assert (code_dir / "libservosizer_model.so").exists()
+    user = Machine.load(model_file)
+    reference = Machine.load()
+    q = random_states(reference, 20, seed=4)
+    a, b = reference.direct_kinematics(q), user.direct_kinematics(q)
+    # The outrigger is 0.1 m longer: the wrist centre moves by 0.1 m along the beam axis.
+    beam = reference.body_poses(q).rotation("outrigger.")[:, :, 0]
+    w_ref = a.vector("tcp_") - np.einsum("nij,j->ni", a.rotation(), [0.15, 0, 0])
+    w_user = b.vector("tcp_") - np.einsum("nij,j->ni", b.rotation(), [0.15, 0, 0])
+    assert np.abs(w_user - w_ref - 0.1 * beam).max() < 1e-12
+    pose = np.hstack([b.vector("tcp_"), b.rotation().reshape(-1, 9)])
+    back = user.inverse_kinematics(pose).vector("", Q_NAMES)
+    assert np.abs(back[:, :3] - q[:, :3]).max() < 1e-10

@@ -1,0 +1,104 @@
+"""Velocity profiles and moves: closed-form checks and consistency with the kinematics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from servosizer.checks import RangeLimitError
+from servosizer.machine import Machine
+from servosizer.trajectory import LinearMove, PointToPointMove, Profile, reference_task, sample_times
+
+from .conftest import random_states
+
+
+def test_trapezoid_by_hand() -> None:
+    p = Profile(1.18, 4.0, 1.2)
+    assert not p.is_triangular
+    assert p.accel_time == pytest.approx(0.3)
+    assert p.duration == pytest.approx(0.6 + (1.18 - 0.36) / 1.2)
+    t = np.linspace(0, p.duration, 10_001)
+    s, sd, sdd = p.evaluate(t)
+    assert s[0] == 0 and s[-1] == pytest.approx(1.18, abs=1e-15)
+    assert sd.max() == pytest.approx(1.2) and abs(sdd).max() == 4.0
+    # Integrating the acceleration and the speed gives back the speed and the path.
+    dt = t[1] - t[0]
+    assert np.allclose(np.concatenate([[0], np.cumsum((sdd[1:] + sdd[:-1]) / 2 * dt)]), sd, atol=1e-3)
+    assert np.allclose(np.concatenate([[0], np.cumsum((sd[1:] + sd[:-1]) / 2 * dt)]), s, atol=1e-6)
+
+
+def test_triangle_by_hand() -> None:
+    p = Profile(1.18, 4.0)
+    assert p.is_triangular
+    assert p.peak_speed == pytest.approx(math.sqrt(1.18 * 4.0))
+    assert p.duration == pytest.approx(2 * math.sqrt(1.18 / 4.0))
+    s, sd, _ = p.evaluate(np.array([p.duration / 2, p.duration]))
+    assert s[0] == pytest.approx(0.59) and sd[0] == pytest.approx(p.peak_speed) and s[1] == pytest.approx(1.18)
+    # A cruise speed the distance cannot reach also gives the triangle.
+    assert Profile(1.18, 4.0, 5.0).duration == pytest.approx(p.duration)
+
+
+def test_profile_rejects_bad_parameters() -> None:
+    with pytest.raises(ValueError, match="acceleration"):
+        Profile(1.0, 0.0)
+    with pytest.raises(ValueError, match="distance"):
+        Profile(float("nan"), 1.0)
+    assert sample_times(1.0, 10).tolist() == pytest.approx(np.linspace(0, 1, 11).tolist())
+
+
+def test_linear_move_tracks_its_line(machine: Machine) -> None:
+    """The direct kinematics of the IK's q lies on the line; the body motion gives the profile's speed."""
+    q0 = random_states(machine, 2, seed=31)
+    r = machine.direct_kinematics(q0)
+    start, end = r.vector("tcp_")[0], r.vector("tcp_")[0] + np.array([0.05, 0.04, -0.03])
+    move = LinearMove(tuple(start), tuple(end), tuple(map(tuple, r.rotation()[0])), 2.0, 0.2)
+    motion = move.actuator_motion(machine, 2000.0)
+    fk = machine.direct_kinematics(motion.q)
+    t, pose, twist, _ = move.tcp_samples(2000.0)
+    assert np.abs(fk.vector("tcp_") - pose[:, :3]).max() < 1e-10
+    assert np.abs(fk.rotation() - r.rotation()[0]).max() < 1e-10
+    body = machine.body_motion(motion.q, motion.qd, motion.qdd)
+    assert np.abs(body.vector("payload.v_") - twist[:, :3]).max() < 1e-9
+    assert np.abs(body.vector("payload.omega_")).max() < 1e-9
+    # qd is the time derivative of q (central differences in the cruise phase).
+    mid = slice(400, 600)
+    dt = t[1] - t[0]
+    fd = (motion.q[mid.start + 1 : mid.stop + 1] - motion.q[mid.start - 1 : mid.stop - 1]) / (2 * dt)
+    assert np.abs(fd - motion.qd[mid]).max() < 1e-6
+
+
+def test_reference_task_leaves_the_beta_range(machine: Machine) -> None:
+    """The reference line ends at beta = 46.2 deg, outside the model's +-40 deg: refused, with the sample."""
+    move = reference_task()["trapezoidal"]
+    with pytest.raises(RangeLimitError, match=r"beta = 40.0\d+ deg, outside \[-40.0000, 40.0000\] deg"):
+        move.actuator_motion(machine, 1000.0)
+    motion = move.actuator_motion(machine, 1000.0, check_ranges=False)
+    beta = machine.direct_kinematics(motion.q, check_ranges=False)["beta"]
+    # Closed form at the end point: W = TCP + 0.15 z; 0.9 sin(alpha) = 0.2; sin(beta) from the horizontal reach.
+    alpha = math.asin(0.2 / 0.9)
+    r = 0.9 * math.cos(alpha)
+    sin_beta = (0.80**2 + 0.95**2 - 0.45**2 - r**2) / (2 * 0.45 * r)
+    assert beta[-1] == pytest.approx(math.asin(sin_beta), abs=1e-12)
+    assert [v.field for v in machine.range_violations(motion.q)] == ["beta"]
+
+
+def test_point_to_point_moves_respect_limits(machine: Machine) -> None:
+    q = random_states(machine, 2, seed=41)
+    speed = np.array([0.2, 0.2, 0.2, 1.0, 1.0, 1.0])
+    accel = np.array([1.0, 1.0, 1.0, 5.0, 5.0, 5.0])
+    move = PointToPointMove(tuple(q[0]), tuple(q[1]), tuple(speed), tuple(accel))
+    motion = move.actuator_motion(machine, 1000.0)
+    assert np.allclose(motion.q[0], q[0]) and np.allclose(motion.q[-1], q[1])
+    assert (np.abs(motion.qd) <= speed * (1 + 1e-12)).all()
+    assert (np.abs(motion.qdd) <= accel * (1 + 1e-12)).all()
+    binding = np.isclose(np.abs(motion.qd).max(axis=0), speed) | np.isclose(np.abs(motion.qdd).max(axis=0), accel)
+    assert binding.any()
+    r = machine.direct_kinematics(q)
+    joints = np.stack([r["theta1"], r["beta"], r["alpha"], *q[:, 3:].T], axis=1)
+    jmove = PointToPointMove(tuple(joints[0]), tuple(joints[1]), (1.0,) * 6, (4.0,) * 6, space="joint")
+    jmotion = jmove.actuator_motion(machine, 1000.0)
+    assert np.abs(jmotion.q[0] - q[0]).max() < 1e-12 and np.abs(jmotion.q[-1] - q[1]).max() < 1e-12
+    body = machine.body_motion(jmotion.q, jmotion.qd, jmotion.qdd)
+    assert np.abs(body["theta1_rate"]).max() <= 1.0 + 1e-9
