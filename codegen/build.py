@@ -6,7 +6,9 @@ import json
 import os
 import shutil
 import subprocess
+import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -18,8 +20,8 @@ from servosizer.files import write_text_atomically
 from servosizer.model import Model
 
 from . import compile_flags
-from .emit_c import Signature, batch_source, casadi_source, count_operations
-from .functions import FunctionSpec, kinematics_functions
+from .emit_c import Signature, batch_source, casadi_source, count_operations, manifest_source
+from .functions import FunctionSpec, dynamics_functions, kinematics_functions
 from .to_casadi import chain_function
 
 GENERATOR = "servosizer_codegen"
@@ -69,11 +71,14 @@ def header(model: Model) -> str:
 
 
 def function_specs(model: Model) -> list[FunctionSpec]:
-    return kinematics_functions(model)
+    return kinematics_functions(model) + dynamics_functions(model)
 
 
 def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
-    return [chain_function(spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs]) for spec in specs]
+    return [
+        chain_function(spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs], spec.jacobian)
+        for spec in specs
+    ]
 
 
 def generate_sources(model: Model) -> Generated:
@@ -87,13 +92,14 @@ def generate_sources(model: Model) -> Generated:
     for spec, function in zip(specs, functions, strict=True):
         n_ops = count_operations(function)
         blocks = tuple((block, len(symbols)) for block, symbols in spec.inputs)
-        signatures.append(Signature(spec.name, blocks, len(spec.outputs), n_ops))
+        names = spec.output_names()
+        signatures.append(Signature(spec.name, blocks, len(names), n_ops))
         manifest_functions.append(
             {
                 "name": spec.name,
                 "doc": spec.doc,
                 "inputs": [{"name": block, "elements": [s.name for s in symbols]} for block, symbols in spec.inputs],
-                "outputs": [name for name, _ in spec.outputs],
+                "outputs": names,
                 "operations": n_ops,
             }
         )
@@ -105,47 +111,71 @@ def generate_sources(model: Model) -> Generated:
         "model_hash": model.hash,
         "functions": manifest_functions,
     }
-    manifest_json = json.dumps(manifest, indent=1, sort_keys=True)
     text_header = header(model)
-    files = {
-        "servosizer_casadi.c": casadi_source(functions, "servosizer_casadi", text_header),
-        "servosizer_batch.c": batch_source(functions, text_header, manifest_json),
-        MANIFEST: manifest_json + "\n",
-    }
+    files: dict[str, str] = {}
+    for function in functions:
+        files[f"batch_{function.name()}.c"] = batch_source(function, text_header)
+        files[f"casadi_{function.name()}.c"] = casadi_source(function, text_header)
+    files["manifest.c"] = ""
+    manifest["sources"] = sorted(name for name in files if name.endswith(".c"))
+    manifest_json = json.dumps(manifest, indent=1, sort_keys=True)
+    files["manifest.c"] = manifest_source(manifest_json, text_header)
+    files[MANIFEST] = manifest_json + "\n"
     return Generated(files, signatures, seconds)
 
 
 def stale_files(generated: Generated, out_dir: Path) -> list[str]:
-    """Files in ``out_dir`` that differ from freshly generated text (or are missing)."""
+    """Files in ``out_dir`` that differ from freshly generated text, are missing, or are left over."""
     stale = []
     for name, text in generated.files.items():
         path = out_dir / name
         if not path.exists() or path.read_text() != text:
             stale.append(name)
-    return stale
+    return stale + leftover_files(generated, out_dir)
 
 
-def compile_library(out_dir: Path, compiler: str | None = None) -> Path:
-    """Compile the generated C in ``out_dir`` into its shared library (atomically)."""
+def leftover_files(generated: Generated, out_dir: Path) -> list[str]:
+    """Generated C files in ``out_dir`` that the model no longer produces."""
+    if not out_dir.is_dir():
+        return []
+    return sorted(
+        path.name
+        for path in out_dir.glob("*.c")
+        if path.name not in generated.files and path.read_text().startswith("/* DO NOT EDIT")
+    )
+
+
+def compile_library(out_dir: Path, compiler: str | None = None, jobs: int | None = None) -> Path:
+    """Compile the generated C in ``out_dir`` (one object per file, in parallel) and link it atomically."""
     compiler = compiler or os.environ.get("CC", "cc")
     if shutil.which(compiler) is None:
         raise RuntimeError(f"no C compiler '{compiler}' found: install gcc or set CC")
-    target = out_dir / LIBRARY_NAME
-    temporary = out_dir / f".{LIBRARY_NAME}.{os.getpid()}.tmp"
-    command = [
-        compiler,
-        *compile_flags.CFLAGS,
-        "-shared",
-        "-o",
-        str(temporary),
-        *[str(out_dir / s) for s in compile_flags.SOURCES],
-        *[f"-l{lib}" for lib in compile_flags.LIBRARIES],
-    ]
-    result = subprocess.run(command, capture_output=True, text=True)
-    if result.returncode != 0:
-        temporary.unlink(missing_ok=True)
-        raise RuntimeError(f"compiling {out_dir} failed:\n{result.stderr[-4000:]}")
-    os.replace(temporary, target)
+    sources = json.loads((out_dir / MANIFEST).read_text())["sources"]
+    build_dir = Path(tempfile.mkdtemp(prefix=".build-", dir=out_dir))
+    try:
+
+        def compile_one(source: str) -> Path:
+            target = build_dir / (source[:-2] + ".o")
+            command = [compiler, *compile_flags.CFLAGS, "-c", str(out_dir / source), "-o", str(target)]
+            result = subprocess.run(command, capture_output=True, text=True)
+            if result.returncode != 0:
+                raise RuntimeError(f"compiling {out_dir / source} failed:\n{result.stderr[-4000:]}")
+            return target
+
+        # The largest files first, so that the pool stays busy to the end.
+        order = sorted(sources, key=lambda name: -(out_dir / name).stat().st_size)
+        with ThreadPoolExecutor(jobs or os.cpu_count() or 1) as pool:
+            objects = list(pool.map(compile_one, order))
+        temporary = build_dir / LIBRARY_NAME
+        command = [compiler, "-shared", "-o", str(temporary), *map(str, objects)]
+        command += [f"-l{lib}" for lib in compile_flags.LIBRARIES]
+        result = subprocess.run(command, capture_output=True, text=True)
+        if result.returncode != 0:
+            raise RuntimeError(f"linking {out_dir} failed:\n{result.stderr[-4000:]}")
+        target = out_dir / LIBRARY_NAME
+        os.replace(temporary, target)
+    finally:
+        shutil.rmtree(build_dir, ignore_errors=True)
     return target
 
 
@@ -156,6 +186,8 @@ def generate(model: Model, out_dir: Path, build: bool = True) -> tuple[Generated
     generated = generate_sources(model)
     timings["derive_s"] = generated.seconds_derive
     timings["generate_s"] = time.perf_counter() - start
+    for name in leftover_files(generated, out_dir):
+        (out_dir / name).unlink()
     for name in stale_files(generated, out_dir):
         write_text_atomically(out_dir / name, generated.files[name])
     if build:

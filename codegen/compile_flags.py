@@ -15,5 +15,4 @@ CFLAGS = [
 ]
 #: libmvec supplies the vector sin, cos, atan2 that the kernels call.
 LIBRARIES = ["mvec", "m"]
-#: The C files of one generated model, in link order.
-SOURCES = ("servosizer_batch.c", "servosizer_casadi.c")
+#: The C files of a generated model are listed under "sources" in its manifest.json.

@@ -151,30 +151,41 @@ def kernel_body(function: ca.Function) -> tuple[list[str], int]:
     return lines, n_work
 
 
-def batch_source(functions: list[ca.Function], header: str, manifest_json: str) -> str:
-    """The batched kernels, their strided entry points and the embedded manifest."""
-    out = [header, BATCH_PRELUDE]
+#: Kernels above this many operations get two clones instead of three: gcc's register
+#: allocation time grows faster than linearly with a kernel's length.
+LARGE_KERNEL = 6000
+CLONES = '"arch=x86-64-v4", "arch=x86-64-v3", "default"'
+CLONES_LARGE = '"arch=x86-64-v4", "default"'
+
+
+def batch_source(function: ca.Function, header: str) -> str:
+    """One function's batched kernel and its two strided entry points (a translation unit)."""
+    clones = CLONES_LARGE if count_operations(function) > LARGE_KERNEL else CLONES
+    out = [header, _prelude(clones)]
     for name in SIMD_UNARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double);")
     for name in SIMD_BINARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double, double);")
-    out.append("")
-    for function in functions:
-        out.append(_kernel(function))
-        out.append(_entry(function, scalar=False))
-        out.append(_scalar_declaration(function))
-        out.append(_entry(function, scalar=True))
-    out.append(_manifest_c(manifest_json))
+    out.append(_kernel(function))
+    out.append(_entry(function, scalar=False))
+    out.append(_scalar_declaration(function))
+    out.append(_entry(function, scalar=True))
     return "\n".join(out) + "\n"
 
 
-BATCH_PRELUDE = f"""#include <math.h>
+def manifest_source(manifest_json: str, header: str) -> str:
+    """The translation unit that embeds the manifest: ``const char* ss_manifest(void)``."""
+    return header + _manifest_c(manifest_json)
+
+
+def _prelude(clones: str) -> str:
+    return f"""#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define SS_BLOCK {BLOCK}
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(SS_NO_CLONES)
-#define SS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define SS_CLONES __attribute__((target_clones({clones})))
 #else
 #define SS_CLONES
 #endif
@@ -306,7 +317,8 @@ def _manifest_c(manifest_json: str) -> str:
         raise ValueError("the manifest must be ASCII")
     chunks = [compact[i : i + 100] for i in range(0, len(compact), 100)]
     body = "\n".join(f"  {json.dumps(chunk)}" for chunk in chunks)
-    return f"""
+    return f"""#define SS_EXPORT __attribute__((visibility("default")))
+
 static const char ss_manifest_text[] =
 {body};
 
@@ -314,9 +326,9 @@ SS_EXPORT const char* ss_manifest(void) {{ return ss_manifest_text; }}
 """
 
 
-def casadi_source(functions: list[ca.Function], module: str, header: str) -> str:
-    """CasADi's own C for the functions (the scalar reference path)."""
-    generator = ca.CodeGenerator(module, {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"})
-    for function in functions:
-        generator.add(function)
+def casadi_source(function: ca.Function, header: str) -> str:
+    """CasADi's own C for one function (the scalar reference path)."""
+    options = {"with_header": False, "casadi_real": "double", "casadi_int": "long long int"}
+    generator = ca.CodeGenerator(f"casadi_{function.name()}", options)
+    generator.add(function)
     return header + generator.dump()

@@ -9,6 +9,7 @@ import sympy as sp
 from servosizer.model import Model
 
 from .chain import Chain
+from .dynamics import Dynamics, derive_dynamics
 from .kinematics import (
     BODY_NAMES,
     JOINT_NAMES,
@@ -17,6 +18,7 @@ from .kinematics import (
     derive_direct,
     derive_inverse,
     derive_joint_to_actuator,
+    derive_motion,
 )
 
 AXES = ("x", "y", "z")
@@ -25,13 +27,26 @@ ROTATION_NAMES = tuple(f"r{i}{j}" for i in range(1, 4) for j in range(1, 4))
 
 @dataclass
 class FunctionSpec:
-    """One compiled function: named input blocks and named scalar outputs."""
+    """One compiled function: named input blocks and named scalar outputs.
+
+    ``jacobian = (k, blocks)`` appends, after the outputs, the Jacobian of the first ``k``
+    outputs with respect to the named input blocks (CasADi's AD), row-major.
+    """
 
     name: str
     doc: str
     chain: Chain
     inputs: list[tuple[str, list[sp.Symbol]]]
     outputs: list[tuple[str, sp.Expr]] = field(default_factory=list)
+    jacobian: tuple[int, tuple[str, ...]] | None = None
+
+    def output_names(self) -> list[str]:
+        names = [name for name, _ in self.outputs]
+        if self.jacobian is None:
+            return names
+        count, blocks = self.jacobian
+        wrt = [s.name for block, symbols in self.inputs if block in blocks for s in symbols]
+        return names + [f"d{names[i]}_d{w}" for i in range(count) for w in wrt]
 
     def add(self, name: str, expr: sp.Expr) -> None:
         self.outputs.append((name, expr))
@@ -87,21 +102,18 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
         chain,
         motion_blocks,
     )
+    body_motion = derive_motion(dk)
     for body in BODY_NAMES:
-        frame = dk.bodies[body]
-        omega = chain.let_matrix(f"omega_{body}", frame.omega)
-        v_origin = chain.dt_let(f"v_{body}", frame.origin)
-        v_com = chain.dt_let(f"vc_{body}", frame.com)
-        motion.add_vector(f"{body}.omega_", omega)
-        motion.add_vector(f"{body}.omegad_", chain.dt(omega))
-        motion.add_vector(f"{body}.v_", v_origin)
-        motion.add_vector(f"{body}.a_", chain.dt(v_origin))
-        motion.add_vector(f"{body}.vc_", v_com)
-        motion.add_vector(f"{body}.ac_", chain.dt(v_com))
+        m = body_motion.bodies[body]
+        motion.add_vector(f"{body}.omega_", m.omega)
+        motion.add_vector(f"{body}.omegad_", m.omegad)
+        motion.add_vector(f"{body}.v_", m.v_origin)
+        motion.add_vector(f"{body}.a_", m.a_origin)
+        motion.add_vector(f"{body}.vc_", m.v_com)
+        motion.add_vector(f"{body}.ac_", m.a_com)
     for name in PASSIVE_NAMES:
-        rate = dk.rates[name]
-        motion.add(f"{name}_rate", rate)
-        motion.add(f"{name}_acc", chain.dt(rate))
+        motion.add(f"{name}_rate", dk.rates[name])
+        motion.add(f"{name}_acc", body_motion.accelerations[name])
 
     ik = derive_inverse(model, with_motion=False)
     pose_block = [("pose", [s for s in ik.pose])]
@@ -154,3 +166,51 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
     joint.add_vector("qd_", qd_j, Q_NAMES)
     joint.add_vector("qdd_", chain_j.dt(qd_j), Q_NAMES)
     return [direct, poses, motion, inverse, inverse_motion, joint]
+
+
+def dynamics_functions(model: Model) -> list[FunctionSpec]:
+    """Inverse dynamics (exact and the paper's form), lean motor torques, and their Jacobian."""
+    specs = []
+    for form, name in (("exact", "inverse_dynamics"), ("paper", "inverse_dynamics_paper")):
+        dyn = derive_dynamics(model, form)
+        blocks = _dynamics_blocks(dyn)
+        spec = FunctionSpec(
+            name,
+            f"({', '.join(b for b, _ in blocks)}) -> motor torques (N m), friction bands, motor speeds and "
+            f"accelerations (rad/s, rad/s^2), screw forces (N), wrist joint moments (N m), column moment, "
+            f"f_P and loop loads (N, world): the {form} form",
+            dyn.chain,
+            blocks,
+        )
+        for key, value in dyn.outputs.items():
+            spec.add(key, value)
+        specs.append(spec)
+        if form == "exact":
+            lean = FunctionSpec("motor_torques", "the six motor torques alone (N m), exact form", dyn.chain, blocks)
+            for i, torque in enumerate(dyn.motor_torques):
+                lean.add(f"M{i + 1}", torque)
+            specs.append(lean)
+            # The Jacobian in three functions (one kernel would take gcc minutes to compile).
+            for suffix, wrt in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
+                jac = FunctionSpec(
+                    f"motor_torques_jacobian_{suffix}",
+                    f"motor torques and their Jacobian with respect to {', '.join(wrt)}",
+                    dyn.chain,
+                    blocks,
+                    jacobian=(6, wrt),
+                )
+                for i, torque in enumerate(dyn.motor_torques):
+                    jac.add(f"M{i + 1}", torque)
+                specs.append(jac)
+    return specs
+
+
+def _dynamics_blocks(dyn: Dynamics) -> list[tuple[str, list[sp.Symbol]]]:
+    dk = dyn.kinematics
+    return [
+        ("q", list(dk.q)),
+        ("qd", list(dk.qd)),
+        ("qdd", list(dk.qdd)),
+        ("drive", list(dyn.drive)),
+        ("friction", list(dyn.switches)),
+    ]

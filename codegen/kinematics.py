@@ -113,11 +113,6 @@ def solve_cos_sin(
     return c, s, disc
 
 
-def joint_rate(chain: Chain, c: sp.Expr, s: sp.Expr) -> sp.Expr:
-    """Angular rate of a joint carried as (cos, sin): c ds/dt - s dc/dt."""
-    return c * chain.dt(s) - s * chain.dt(c)
-
-
 def cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
     return u.cross(v)
 
@@ -172,6 +167,7 @@ class DirectKinematics:
     tcp_rotation: sp.Matrix
     diagnostics: dict[str, sp.Expr]
     rates: dict[str, sp.Expr]
+    accelerations: dict[str, sp.Expr]
 
 
 def derive_direct(model: Model) -> DirectKinematics:
@@ -261,15 +257,76 @@ def derive_direct(model: Model) -> DirectKinematics:
     W_w = chain.let_matrix("W_w", D_w + R_O * W_O)
     TCP_w = chain.let_matrix("TCP_w", W_w + R_6 * prm.TCP)
 
-    # Joint rates from the (cos, sin) pairs; angular velocities by composition.
+    # Conditioning: the arm's loop Jacobian J = d(s1, s2, s3)/d(theta1, beta, alpha)
+    # is block diagonal (s1 depends on theta1 only, s2 and s3 on beta and alpha).
+    j11 = chain.let("jac_s1_theta1", EL.dot(Z.cross(L_w)) / s1)
+    y_Y = sp.Matrix([-sb, cb, 0])
+    dP_dbeta = Z.cross(v)
+    dP_dalpha = (-y_Y).cross(v)
+    uA = (P_C - A) / s2
+    uB = (P_C - B) / s3
+    m11, m12 = chain.let("jac_s2_beta", uA.dot(dP_dbeta)), chain.let("jac_s2_alpha", uA.dot(dP_dalpha))
+    m21, m22 = chain.let("jac_s3_beta", uB.dot(dP_dbeta)), chain.let("jac_s3_alpha", uB.dot(dP_dalpha))
+
+    # Joint rates and accelerations from the loops' velocity and acceleration equations
+    # (linear in the unknowns; the matrices are the loop Jacobian above).
+    qd1, qd2, qd3 = qd[0], qd[1], qd[2]
+    qdd1, qdd2, qdd3 = qdd[0], qdd[1], qdd[2]
+    # Lever: s1 ds1 = (L - E) . dL, dL = theta1' z x L.
+    zxL = Z.cross(L_w)
+    rate1 = chain.let("rate_theta1", qd1 / j11)
+    dL = chain.let_matrix("dL_w", rate1 * zxL)
+    ddL_conv = -(rate1**2) * sp.Matrix([L_w[0], L_w[1], 0])
+    acc1 = chain.let("acc_theta1", (qdd1 - EL.dot(ddL_conv) / s1 - (dL.dot(dL) - qd1**2) / s1) / j11)
+    ddL = chain.let_matrix("ddL_w", acc1 * zxL + ddL_conv)
+    # Triangle: (ds2, ds3) = M (beta', alpha'), P' = w_r x v with w_r = beta' z - alpha' y_Y (column frame).
+    det_m = chain.let("jac_tri_det", m11 * m22 - m12 * m21)
+    rate_b = chain.let("rate_beta", (qd2 * m22 - m12 * qd3) / det_m)
+    rate_a = chain.let("rate_alpha", (m11 * qd3 - m21 * qd2) / det_m)
+    w_r = chain.let_matrix("w_rel", rate_b * Z - rate_a * y_Y)
+    dP = chain.let_matrix("dP_C", w_r.cross(v))
+    dy_Y = rate_b * Z.cross(y_Y)
+    h = chain.let_matrix("ddP_conv", -rate_a * dy_Y.cross(v) + w_r.cross(dP))
+    rhs2 = chain.let("tri_rhs2", qdd2 - uA.dot(h) - (dP.dot(dP) - qd2**2) / s2)
+    rhs3 = chain.let("tri_rhs3", qdd3 - uB.dot(h) - (dP.dot(dP) - qd3**2) / s3)
+    acc_b = chain.let("acc_beta", (rhs2 * m22 - m12 * rhs3) / det_m)
+    acc_a = chain.let("acc_alpha", (m11 * rhs3 - m21 * rhs2) / det_m)
+    ddP = chain.let_matrix("ddP_C", acc_b * dP_dbeta + acc_a * dP_dalpha + h)
+    # Carrier: (P - A) . x_T(psi) = 0, x_T = (c, 0, -s), z_T = (s, 0, c) in the column frame.
+    x_T = sp.Matrix([cpsi, 0, -spsi])
+    z_T = sp.Matrix([spsi, 0, cpsi])
+    dP_xT, dP_zT = chain.let("dP_xT", dP.dot(x_T)), chain.let("dP_zT", dP.dot(z_T))
+    rate_psi = chain.let("rate_psi", dP_xT / t_z)
+    acc_psi = chain.let("acc_psi", (ddP.dot(x_T) - 2 * rate_psi * dP_zT) / t_z)
+    # Cylinders 2, 3: phi = atan2(-(P - pivot)_y, t_z), t_z' = P' . z_T, t_z'' = P'' . z_T + psi' P' . x_T.
+    dt_z = dP_zT
+    ddt_z = chain.let("ddt_z", ddP.dot(z_T) + rate_psi * dP_xT)
+    rates_phi, accs_phi = [], []
+    for name, y_rel, length, dlength in (("phi2", vA[1], s2, qd2), ("phi3", vA[1] - d_ab, s3, qd3)):
+        rate = chain.let(f"rate_{name}", (-t_z * dP[1] + y_rel * dt_z) / length**2)
+        acc = chain.let(f"acc_{name}", (-t_z * ddP[1] + y_rel * ddt_z) / length**2 - 2 * rate * dlength / length)
+        rates_phi.append(rate)
+        accs_phi.append(acc)
+    # Cylinder 1: phi1 = atan2(EL_y, EL_x).
+    rate_phi1 = chain.let("rate_phi1", (EL[0] * dL[1] - EL[1] * dL[0]) / s1**2)
+    acc_phi1 = chain.let("acc_phi1", (EL[0] * ddL[1] - EL[1] * ddL[0]) / s1**2 - 2 * rate_phi1 * qd1 / s1)
     rates = {
-        "theta1": chain.let("rate_theta1", joint_rate(chain, c1, sn1)),
-        "beta": chain.let("rate_beta", joint_rate(chain, cb, sb)),
-        "alpha": chain.let("rate_alpha", joint_rate(chain, ca_, sa_)),
-        "psi": chain.let("rate_psi", joint_rate(chain, cpsi, spsi)),
-        "phi1": chain.let("rate_phi1", joint_rate(chain, c_phi1, s_phi1)),
-        "phi2": chain.let("rate_phi2", joint_rate(chain, c_phi2, s_phi2)),
-        "phi3": chain.let("rate_phi3", joint_rate(chain, c_phi3, s_phi3)),
+        "theta1": rate1,
+        "beta": rate_b,
+        "alpha": rate_a,
+        "psi": rate_psi,
+        "phi1": rate_phi1,
+        "phi2": rates_phi[0],
+        "phi3": rates_phi[1],
+    }
+    accelerations = {
+        "theta1": acc1,
+        "beta": acc_b,
+        "alpha": acc_a,
+        "psi": acc_psi,
+        "phi1": acc_phi1,
+        "phi2": accs_phi[0],
+        "phi3": accs_phi[1],
     }
     w_C = rates["theta1"] * Z
     w_Y = w_C + rates["beta"] * Z
@@ -318,16 +375,6 @@ def derive_direct(model: Model) -> DirectKinematics:
         origin = chain.let_matrix(f"o_{name}", origin)
         bodies[name] = Body(R, origin, com(name, R, origin, local), omega)
 
-    # Conditioning: the arm's loop Jacobian J = d(s1, s2, s3)/d(theta1, beta, alpha)
-    # is block diagonal (s1 depends on theta1 only, s2 and s3 on beta and alpha).
-    j11 = chain.let("jac_s1_theta1", EL.dot(Z.cross(L_w)) / s1)
-    y_Y = sp.Matrix([-sb, cb, 0])
-    dP_dbeta = Z.cross(v)
-    dP_dalpha = (-y_Y).cross(v)
-    uA = (P_C - A) / s2
-    uB = (P_C - B) / s3
-    m11, m12 = chain.let("jac_s2_beta", uA.dot(dP_dbeta)), chain.let("jac_s2_alpha", uA.dot(dP_dalpha))
-    m21, m22 = chain.let("jac_s3_beta", uB.dot(dP_dbeta)), chain.let("jac_s3_alpha", uB.dot(dP_dalpha))
     # Singular values of a 2x2 matrix in closed form: Q + R and |Q - R|.
     q_sv = chain.let("jac_tri_q", sp.sqrt(((m11 + m22) / 2) ** 2 + ((m21 - m12) / 2) ** 2))
     r_sv = chain.let("jac_tri_r", sp.sqrt(((m11 - m22) / 2) ** 2 + ((m21 + m12) / 2) ** 2))
@@ -354,7 +401,7 @@ def derive_direct(model: Model) -> DirectKinematics:
         "disc_triangle": disc_triangle,
         "disc_alpha": disc_alpha,
     }
-    return DirectKinematics(chain, q, qd, qdd, cos_sin, bodies, TCP_w, R_6, diagnostics, rates)
+    return DirectKinematics(chain, q, qd, qdd, cos_sin, bodies, TCP_w, R_6, diagnostics, rates, accelerations)
 
 
 @dataclass
@@ -467,3 +514,95 @@ def derive_joint_to_actuator(model: Model) -> JointToActuator:
         ]
     )
     return JointToActuator(chain, j, q)
+
+
+@dataclass
+class BodyMotion:
+    """A body's angular velocity and acceleration, origin and centre-of-mass velocity and acceleration (world)."""
+
+    omega: sp.Matrix
+    omegad: sp.Matrix
+    v_origin: sp.Matrix
+    a_origin: sp.Matrix
+    v_com: sp.Matrix
+    a_com: sp.Matrix
+
+
+#: For each body: the body its angular velocity composes on, its joint (name, axis column of
+#: which frame), and the body whose motion carries its origin.
+_TREE = {
+    "column": (None, ("theta1", None), None),
+    "yoke": ("column", ("beta", None), "column"),
+    "outrigger": ("yoke", ("alpha", ("yoke", 1, -1)), "column"),
+    "carrier": ("column", ("psi", ("column", 1, 1)), "column"),
+    "cylinder2": ("carrier", ("phi2", ("carrier", 0, 1)), "column"),
+    "cylinder3": ("carrier", ("phi3", ("carrier", 0, 1)), "column"),
+    "rod2": ("cylinder2", (None, None), "outrigger"),
+    "rod3": ("cylinder3", (None, None), "outrigger"),
+    "cylinder1": (None, ("phi1", None), None),
+    "rod1": ("cylinder1", (None, None), "column"),
+    "link4": ("outrigger", ("th4", ("outrigger", 0, 1)), "outrigger"),
+    "link5": ("link4", ("th5", ("link4", 1, 1)), "outrigger"),
+    "link6": ("link5", ("th6", ("link5", 0, 1)), "outrigger"),
+    "payload": ("link6", (None, None), "link6"),
+}
+
+
+@dataclass
+class Motion:
+    """Every body's motion, and the joints' rates and accelerations."""
+
+    bodies: dict[str, BodyMotion]
+    rates: dict[str, sp.Expr]
+    accelerations: dict[str, sp.Expr]
+
+
+def derive_motion(dk: DirectKinematics) -> Motion:
+    """Velocities and accelerations by composition along the joints and rigid-body transport.
+
+    omega_child = omega_parent + rate a and omegad_child = omegad_parent + acc a +
+    rate (omega_parent x a) for a joint axis a fixed in the parent; a point Q of a body with a
+    known point O: v_Q = v_O + omega x r, a_Q = a_O + omegad x r + omega x (omega x r), r = Q - O
+    (the paper's eq. 3). Only the passive joints' scalar rates come from the chain rule.
+    """
+    chain = dk.chain
+    B = dk.bodies
+    rate: dict[str, sp.Expr] = dict(dk.rates)
+    acc: dict[str, sp.Expr] = dict(dk.accelerations)
+    for k, name in enumerate(("th4", "th5", "th6")):
+        rate[name], acc[name] = dk.qd[3 + k], dk.qdd[3 + k]
+    zero = sp.zeros(3, 1)
+    motion: dict[str, BodyMotion] = {}
+
+    def transport(
+        point: sp.Matrix, base: sp.Matrix, v: sp.Matrix, a: sp.Matrix, w: sp.Matrix, wd: sp.Matrix, name: str
+    ):
+        r = point - base
+        w_r = chain.let_matrix(f"wxr_{name}", w.cross(r))
+        v_q = chain.let_matrix(f"v_{name}", v + w_r)
+        a_q = chain.let_matrix(f"a_{name}", a + wd.cross(r) + w.cross(w_r))
+        return v_q, a_q
+
+    for body, (parent, (joint, axis_spec), carrier) in _TREE.items():
+        frame = B[body]
+        if axis_spec is None:
+            axis = Z
+        else:
+            owner, column, sign = axis_spec
+            axis = sign * B[owner].rotation[:, column]
+        w_p = motion[parent].omega if parent else zero
+        wd_p = motion[parent].omegad if parent else zero
+        if joint is None:
+            omega, omegad = w_p, wd_p
+        else:
+            omega = chain.let_matrix(f"omega_{body}", w_p + rate[joint] * axis)
+            omegad = chain.let_matrix(f"omegad_{body}", wd_p + acc[joint] * axis + rate[joint] * w_p.cross(axis))
+        if carrier is None:  # the origin is fixed in the world
+            v_o, a_o = zero, zero
+        else:
+            c = motion[carrier]
+            base = B[carrier].origin
+            v_o, a_o = transport(frame.origin, base, c.v_origin, c.a_origin, c.omega, c.omegad, f"o_{body}")
+        v_c, a_c = transport(frame.com, frame.origin, v_o, a_o, omega, omegad, f"c_{body}")
+        motion[body] = BodyMotion(omega, omegad, v_o, a_o, v_c, a_c)
+    return Motion(motion, rate, acc)

@@ -21,6 +21,7 @@ _FUNCTIONS: dict[type, Callable[..., ca.SX]] = {
     sp.log: ca.log,
     sp.Abs: ca.fabs,
     sp.sign: ca.sign,
+    sp.tanh: ca.tanh,
 }
 
 
@@ -71,7 +72,7 @@ class SympyToCasadi:
                 return self.env[expr]
             except KeyError:
                 raise KeyError(f"symbol {expr} is not defined before use") from None
-        if expr.is_Number:
+        if expr.is_Number or isinstance(expr, sp.NumberSymbol):
             return ca.SX(float(expr))
         if expr.is_Add:
             terms = [self(a) for a in expr.args]
@@ -109,23 +110,33 @@ class SympyToCasadi:
             for value in args[1:]:
                 result = ca.fmin(result, value)
             return result
+        if isinstance(expr, sp.Piecewise):
+            result = None
+            for value, condition in reversed(expr.args):
+                if condition is sp.true:
+                    result = self(value)
+                else:
+                    if result is None:
+                        raise NotImplementedError("a Piecewise needs a final (value, True) branch")
+                    result = ca.if_else(self(condition), self(value), result)
+            return result
+        if isinstance(expr, sp.core.relational.Relational):
+            left, right = self(expr.lhs), self(expr.rhs)
+            operators = {sp.Eq: ca.eq, sp.Ne: ca.ne, sp.Lt: ca.lt, sp.Le: ca.le, sp.Gt: ca.gt, sp.Ge: ca.ge}
+            return operators[type(expr)](left, right)
         function = _FUNCTIONS.get(expr.func)
         if function is None:
             raise NotImplementedError(f"no CasADi translation for {expr.func}")
         return function(*[self(a) for a in expr.args])
 
 
-def chain_function(
-    name: str,
-    chain: Chain,
-    inputs: Sequence[tuple[str, Sequence[sp.Symbol]]],
-    outputs: Sequence[sp.Expr],
-    extra_inputs: Sequence[tuple[str, Sequence[sp.Symbol]]] = (),
-) -> ca.Function:
-    """An SX function of the chain's input blocks returning the outputs as one column."""
+def chain_to_sx(
+    chain: Chain, inputs: Sequence[tuple[str, Sequence[sp.Symbol]]], outputs: Sequence[sp.Expr]
+) -> tuple[list[ca.SX], ca.SX]:
+    """SX input blocks and the outputs as one dense column (model numbers as constants)."""
     env: dict[sp.Symbol, ca.SX] = {s: ca.SX(v) for s, v in chain.parameters.items()}
     sx_inputs = []
-    for block, symbols in list(inputs) + list(extra_inputs):
+    for block, symbols in inputs:
         sx = ca.SX.sym(block, len(symbols))
         for k, symbol in enumerate(symbols):
             env[symbol] = sx[k]
@@ -133,7 +144,26 @@ def chain_function(
     convert = SympyToCasadi(env)
     for symbol, expr in chain.needed(outputs):
         env[symbol] = convert(expr)
-    out = ca.vertcat(*[convert(e) for e in outputs])
-    out = ca.cse(out)
-    names = [block for block, _ in list(inputs) + list(extra_inputs)]
-    return ca.Function(name, sx_inputs, [out], names, ["out"])
+    return sx_inputs, ca.densify(ca.vertcat(*[convert(e) for e in outputs]))
+
+
+def chain_function(
+    name: str,
+    chain: Chain,
+    inputs: Sequence[tuple[str, Sequence[sp.Symbol]]],
+    outputs: Sequence[sp.Expr],
+    jacobian: tuple[int, Sequence[str]] | None = None,
+) -> ca.Function:
+    """An SX function of the chain's input blocks returning the outputs as one column.
+
+    With ``jacobian = (k, blocks)``, the Jacobian of the first ``k`` outputs with respect to
+    the named input blocks is appended, row-major (output by output), by CasADi's AD.
+    """
+    sx_inputs, out = chain_to_sx(chain, inputs, outputs)
+    names = [block for block, _ in inputs]
+    if jacobian is not None:
+        count, blocks = jacobian
+        wrt = ca.vertcat(*[sx_inputs[names.index(b)] for b in blocks])
+        jac = ca.densify(ca.jacobian(out[:count], wrt))
+        out = ca.vertcat(out, ca.reshape(jac.T, -1, 1))
+    return ca.Function(name, sx_inputs, [ca.cse(out)], names, ["out"])

@@ -17,6 +17,7 @@ from servosizer.machine import Q_NAMES, Machine
 from servosizer.model import load_model, parse_model
 
 from .conftest import ROOT, random_states
+from .inputs import function_inputs
 
 build = pytest.importorskip("servosizer_codegen.build")
 from servosizer_codegen.numpy_baseline import numpy_function  # noqa: E402
@@ -57,13 +58,16 @@ def test_generation_is_deterministic_across_processes(fresh) -> None:
 
 def test_headers_name_generator_model_hash_and_versions(fresh) -> None:
     model = load_model()
-    for name in ("servosizer_batch.c", "servosizer_casadi.c"):
+    sources = [name for name in fresh.files if name.endswith(".c")]
+    assert len(sources) >= 3
+    for name in sources:
         head = fresh.files[name].splitlines()[:6]
         assert head[0].startswith("/* DO NOT EDIT")
         assert any(f"sha256:{model.hash}" in line for line in head)
         assert any("servosizer_codegen" in line and "CasADi 3.8.2" in line and "SymPy 1.14.0" in line for line in head)
     manifest = json.loads(fresh.files["manifest.json"])
     assert manifest["model_hash"] == model.hash
+    assert manifest["sources"] == sorted(sources)
     assert manifest["versions"] == build.PINNED
 
 
@@ -71,31 +75,31 @@ def test_compiled_library_reports_the_model_hash(machine: Machine) -> None:
     assert machine.library.model_hash == machine.model.hash
 
 
-def _inputs(machine: Machine) -> dict[str, tuple[np.ndarray, ...]]:
-    rng = np.random.default_rng(21)
-    q = random_states(machine, 300, seed=9)
-    r = machine.direct_kinematics(q)
-    pose = np.hstack([r.vector("tcp_"), r.rotation().reshape(-1, 9)])
-    joints = np.stack([r["theta1"], r["beta"], r["alpha"], *q[:, 3:].T], axis=1)
-    n = q.shape[0]
-    return {
-        "direct_kinematics": (q,),
-        "body_poses": (q,),
-        "body_motion": (q, rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))),
-        "inverse_kinematics": (pose,),
-        "inverse_kinematics_motion": (pose, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
-        "joint_to_actuator_motion": (joints, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
-    }
+def test_batched_kernels_equal_casadi_scalar_code(machine: Machine) -> None:
+    """The vectorised structure-of-arrays kernels equal CasADi's own generated C to 1e-12."""
+    inputs = function_inputs(machine, 300, seed=8)
+    assert set(inputs) == set(machine.library.functions)
+    for name, args in inputs.items():
+        f = machine.function(name)
+        batch, scalar = f(*args), f(*args, scalar=True)
+        scale = np.maximum(1.0, np.abs(scalar))
+        assert (np.abs(batch - scalar) <= 1e-12 * scale).all(), name
 
 
 def test_compiled_c_equals_the_sympy_expressions(machine: Machine, specs) -> None:
-    """Every output of every compiled function equals the SymPy chain evaluated directly (NumPy)."""
-    for name, args in _inputs(machine).items():
-        compiled = machine.function(name)(*args)
+    """Every output of every compiled function equals the SymPy chain evaluated directly (NumPy).
+
+    The Jacobian functions' extra outputs are CasADi's derivatives, not SymPy expressions: they
+    are checked against finite differences in the dynamics tests; here their torques are compared.
+    """
+    for name, args in function_inputs(machine, 300, seed=21).items():
+        compiled = machine.function(name)(*args)[:, : len(specs[name].outputs)]
         reference = numpy_function(specs[name])(*args)
         assert compiled.shape == reference.shape
-        scale = np.maximum(1.0, np.abs(reference))
-        worst = np.nanmax(np.abs(compiled - reference) / scale)
+        # Relative to each output's magnitude over the samples (an output passing near zero in
+        # one sample carries the rounding of the large intermediates it is computed from).
+        scale = np.maximum(1.0, np.abs(reference).max(axis=0))
+        worst = np.max(np.abs(compiled - reference) / scale)
         assert worst <= 1e-12, (name, worst)
 
 
@@ -121,15 +125,19 @@ def test_check_flags_stale_directory(tmp_path: Path) -> None:
         text=True,
     )
     assert ok.returncode == 0, ok.stderr
-    text = (copy / "servosizer_batch.c").read_text()
-    (copy / "servosizer_batch.c").write_text(text.replace("w1=", "w1 =", 1))
+    text = (copy / "batch_direct_kinematics.c").read_text()
+    (copy / "batch_direct_kinematics.c").write_text(text.replace("w1=", "w1 =", 1))
     bad = subprocess.run(
         [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)],
         capture_output=True,
         text=True,
     )
     assert bad.returncode != 0
-    assert "stale" in bad.stderr and "servosizer_batch.c" in bad.stderr
+    assert "stale" in bad.stderr and "batch_direct_kinematics.c" in bad.stderr
+    (copy / "batch_direct_kinematics.c").write_text(text)
+    (copy / "batch_old_function.c").write_text("/* DO NOT EDIT: left over from an older model */\n")
+    left = subprocess.run([sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)], capture_output=True, text=True)
+    assert left.returncode != 0 and "batch_old_function.c" in left.stderr
 
 
 def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:

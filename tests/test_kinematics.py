@@ -236,29 +236,6 @@ def test_layouts_and_threads_agree_exactly(machine: Machine) -> None:
     assert np.allclose(f(q[0]), reference[0], rtol=1e-14, atol=1e-14)
 
 
-def test_batched_kernel_equals_casadi_scalar_code(machine: Machine, states: np.ndarray) -> None:
-    """The vectorised structure-of-arrays kernels equal CasADi's own generated C to 1e-12."""
-    rng = np.random.default_rng(8)
-    r = machine.direct_kinematics(states)
-    pose = np.hstack([r.vector("tcp_"), r.rotation().reshape(-1, 9)])
-    joints = np.stack([r["theta1"], r["beta"], r["alpha"], *states[:, 3:].T], axis=1)
-    n = states.shape[0]
-    inputs = {
-        "direct_kinematics": (states,),
-        "body_poses": (states,),
-        "body_motion": (states, rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))),
-        "inverse_kinematics": (pose,),
-        "inverse_kinematics_motion": (pose, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
-        "joint_to_actuator_motion": (joints, rng.uniform(-1, 1, (n, 6)), rng.uniform(-3, 3, (n, 6))),
-    }
-    assert set(inputs) == set(machine.library.functions)
-    for name, args in inputs.items():
-        f = machine.function(name)
-        batch, scalar = f(*args), f(*args, scalar=True)
-        scale = np.maximum(1.0, np.abs(scalar))
-        assert (np.abs(batch - scalar) <= 1e-12 * scale).all(), name
-
-
 def test_bad_samples_are_named() -> None:
     machine = Machine.load()
     q = np.tile([0.68, 0.705, 0.705, 0.0, 1.5, 0.0], (10, 1))

@@ -1,26 +1,104 @@
-"""Drive transmissions: actuator coordinates to motor angles (the paper's k and K)."""
+"""Drive parameters: the runtime inputs of the generated dynamics (a changed motor needs no rebuild)."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from .model import Model
 
+#: Order of the generated functions' "drive" input block (codegen.dynamics.DRIVE_PARAMETERS).
+DRIVE_PARAMETER_NAMES = (
+    "payload_kg",
+    "payload_Ixx_per_kg",
+    "payload_Iyy_per_kg",
+    "payload_Izz_per_kg",
+    "lead1_m",
+    "lead2_m",
+    "lead3_m",
+    *(f"K{i}{j}" for i in range(1, 4) for j in range(1, 4)),
+    *(f"J{i}_kg_m2" for i in range(1, 7)),
+    *(f"Mt0_{i}_nm" for i in range(1, 7)),
+)
 
-def screw_ratio_m_rad(model: Model) -> np.ndarray:
-    """k = lead / 2 pi for each ball-screw drive: s = k theta_m."""
-    return np.asarray(model.spec.drives.screws.lead_m) / (2.0 * np.pi)
 
+@dataclass(frozen=True)
+class DriveParameters:
+    """Payload, screw leads, wrist reduction, rotor inertias and friction torques (SI)."""
 
-def wrist_reduction(model: Model) -> np.ndarray:
-    """K with q_wrist = K theta_m (rows theta4, theta5, theta6)."""
-    return np.asarray(model.spec.drives.wrist.reduction, dtype=float)
+    payload_kg: float
+    payload_inertia_per_kg_m2: tuple[float, float, float]
+    lead_m: tuple[float, float, float]
+    wrist_reduction: tuple[tuple[float, float, float], ...]
+    rotor_inertia_kg_m2: tuple[float, ...]
+    friction_torque_nm: tuple[float, ...]
+
+    @classmethod
+    def from_model(cls, model: Model) -> DriveParameters:
+        spec = model.spec
+        per_kg = tuple(float(i) / spec.payload.mass_kg for i in spec.payload.inertia_kg_m2)
+        return cls(
+            payload_kg=spec.payload.mass_kg,
+            payload_inertia_per_kg_m2=per_kg,  # type: ignore[arg-type]
+            lead_m=tuple(spec.drives.screws.lead_m),  # type: ignore[arg-type]
+            wrist_reduction=tuple(tuple(row) for row in spec.drives.wrist.reduction),  # type: ignore[arg-type]
+            rotor_inertia_kg_m2=tuple(spec.drives.screws.rotor_inertia_kg_m2 + spec.drives.wrist.rotor_inertia_kg_m2),
+            friction_torque_nm=tuple(spec.drives.screws.friction_torque_nm + spec.drives.wrist.friction_torque_nm),
+        )
+
+    def with_(self, **changes: object) -> DriveParameters:
+        """A copy with some fields changed (e.g. a candidate motor's rotor inertia)."""
+        return replace(self, **changes)
+
+    def check(self) -> None:
+        """Refuse parameters the drives cannot have, naming the field."""
+        fields = {
+            "payload_kg": [self.payload_kg],
+            "payload_inertia_per_kg_m2": self.payload_inertia_per_kg_m2,
+            "lead_m": self.lead_m,
+            "rotor_inertia_kg_m2": self.rotor_inertia_kg_m2,
+            "friction_torque_nm": self.friction_torque_nm,
+        }
+        for name, values in fields.items():
+            array = np.asarray(values, dtype=float)
+            if not np.all(np.isfinite(array)) or np.any(array < 0):
+                raise ValueError(f"drive parameter {name} must be finite and >= 0, got {list(values)}")
+        if min(self.lead_m) <= 0:
+            raise ValueError(f"drive parameter lead_m must be > 0, got {list(self.lead_m)}")
+        reduction = np.asarray(self.wrist_reduction, dtype=float)
+        if reduction.shape != (3, 3) or not np.all(np.isfinite(reduction)) or abs(np.linalg.det(reduction)) < 1e-15:
+            raise ValueError("drive parameter wrist_reduction must be a finite, invertible 3x3 matrix")
+
+    def vector(self) -> np.ndarray:
+        """The generated code's "drive" block, in :data:`DRIVE_PARAMETER_NAMES` order."""
+        values = [
+            self.payload_kg,
+            *self.payload_inertia_per_kg_m2,
+            *self.lead_m,
+            *np.asarray(self.wrist_reduction, dtype=float).reshape(9),
+            *self.rotor_inertia_kg_m2,
+            *self.friction_torque_nm,
+        ]
+        out = np.asarray(values, dtype=float)
+        if out.shape != (len(DRIVE_PARAMETER_NAMES),):
+            raise ValueError(f"drive parameters have {out.size} values, expected {len(DRIVE_PARAMETER_NAMES)}")
+        return out
+
+    @property
+    def screw_ratio_m_rad(self) -> np.ndarray:
+        """k = lead / 2 pi for each ball-screw drive: s = k theta_m."""
+        return np.asarray(self.lead_m) / (2.0 * np.pi)
+
+    def motor_rates(self, qd: np.ndarray) -> np.ndarray:
+        """Motor speeds (rad/s), or accelerations from qdd, for actuator rates (N, 6)."""
+        qd = np.asarray(qd, dtype=float)
+        out = np.empty_like(qd)
+        out[..., :3] = qd[..., :3] / self.screw_ratio_m_rad
+        out[..., 3:] = np.linalg.solve(np.asarray(self.wrist_reduction), qd[..., 3:].T).T
+        return out
 
 
 def motor_rates(model: Model, qd: np.ndarray) -> np.ndarray:
-    """Motor speeds (rad/s), or accelerations from qdd, for actuator rates (N, 6)."""
-    qd = np.asarray(qd, dtype=float)
-    out = np.empty_like(qd)
-    out[..., :3] = qd[..., :3] / screw_ratio_m_rad(model)
-    out[..., 3:] = np.linalg.solve(wrist_reduction(model), qd[..., 3:].T).T
-    return out
+    """Motor speeds (rad/s), or accelerations from qdd, with the model's own drives."""
+    return DriveParameters.from_model(model).motor_rates(qd)

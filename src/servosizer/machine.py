@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from . import checks
+from .drives import DriveParameters
 from .library import CompiledFunction, ModelLibrary, load_library
 from .model import Model, load_model
 
@@ -236,6 +237,135 @@ class Machine:
             checks.check_outputs_finite("inverse kinematics", result.array, result.names)
         return result
 
+    # -- inverse dynamics --------------------------------------------------------------
+    def drive_inputs(
+        self,
+        n: int,
+        drive: DriveParameters | None = None,
+        payload_kg: float | np.ndarray | None = None,
+        friction: bool | np.ndarray = True,
+        friction_speed_scale_rad_s: float = 0.0,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The generated dynamics' "drive" (N, 28) and "friction" (N, 2) input blocks.
+
+        ``payload_kg`` (scalar or per sample) sets the payload mass, its inertia scaling with
+        it; ``friction`` switches the drives' friction on or off (scalar or per sample);
+        ``friction_speed_scale_rad_s > 0`` replaces the sign rule by tanh(w / scale).
+        """
+        drive = drive or DriveParameters.from_model(self.model)
+        drive.check()
+        if not friction_speed_scale_rad_s >= 0 or not np.isfinite(friction_speed_scale_rad_s):
+            raise ValueError(f"friction_speed_scale_rad_s must be >= 0, got {friction_speed_scale_rad_s}")
+        vector = drive.vector()
+        if payload_kg is None or np.ndim(payload_kg) == 0:
+            if payload_kg is not None:
+                vector[0] = float(payload_kg)
+            drive_block = np.broadcast_to(vector, (n, vector.size))
+        else:
+            drive_block = np.repeat(vector[None, :], n, axis=0)
+            drive_block[:, 0] = np.asarray(payload_kg, dtype=float)
+        payload = drive_block[:, 0]
+        if not (np.isfinite(payload) & (payload >= 0)).all():
+            sample = int(np.flatnonzero(~(np.isfinite(payload) & (payload >= 0)))[0])
+            raise checks.InvalidInputError(
+                f"sample {sample}: payload_kg = {payload[sample]} must be finite and >= 0", sample, "payload_kg"
+            )
+        on = np.broadcast_to(np.asarray(friction, dtype=float), (n,))
+        if not np.isin(on, (0.0, 1.0)).all():
+            sample = int(np.flatnonzero(~np.isin(on, (0.0, 1.0)))[0])
+            raise checks.InvalidInputError(
+                f"sample {sample}: friction must be 0 or 1, got {on[sample]}", sample, "friction"
+            )
+        friction_block = np.stack([on, np.full(n, float(friction_speed_scale_rad_s))], axis=1)
+        return drive_block, friction_block
+
+    def inverse_dynamics(
+        self,
+        q: np.ndarray,
+        qd: np.ndarray,
+        qdd: np.ndarray,
+        *,
+        drive: DriveParameters | None = None,
+        payload_kg: float | np.ndarray | None = None,
+        friction: bool | np.ndarray = True,
+        friction_speed_scale_rad_s: float = 0.0,
+        form: str = "exact",
+        check: bool = True,
+        check_ranges: bool = True,
+        threads: int | None = None,
+    ) -> Result:
+        """Motor torques M1..M6 (N m), friction bands, motor speeds, screw forces Q1..Q3 (N), wrist
+        joint moments Q4..Q6 (N m), column moment, f_P and loop loads (N, world) per sample.
+
+        ``form="paper"`` evaluates the paper's eqs. (13) and (15) as printed (no carrier
+        acceleration in the rotor term, no rod inertia in the screw force).
+        """
+        if form not in DYNAMICS_FUNCTIONS:
+            raise ValueError(f"form must be one of {sorted(DYNAMICS_FUNCTIONS)}, got {form!r}")
+        return self._dynamics(
+            DYNAMICS_FUNCTIONS[form],
+            q,
+            qd,
+            qdd,
+            drive,
+            payload_kg,
+            friction,
+            friction_speed_scale_rad_s,
+            check,
+            check_ranges,
+            threads,
+        )
+
+    def motor_torques(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, **options: object) -> np.ndarray:
+        """The six motor torques alone (N, 6), exact form: the fastest call."""
+        return self._dynamics("motor_torques", q, qd, qdd, **_dynamics_options(options)).array
+
+    def motor_torque_jacobians(
+        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, **options: object
+    ) -> dict[str, np.ndarray]:
+        """Motor torques (N, 6) and their Jacobians: "q", "qd", "qdd" (N, 6, 6), "drive" (N, 6, 28)."""
+        out: dict[str, np.ndarray] = {}
+        kwargs = _dynamics_options(options)
+        for suffix, blocks in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
+            result = self._dynamics(f"motor_torques_jacobian_{suffix}", q, qd, qdd, **kwargs).array
+            out["torque"] = result[:, :6]
+            width = sum(6 if b != "drive" else 28 for b in blocks)
+            jac = result[:, 6:].reshape(-1, 6, width)
+            start = 0
+            for b in blocks:
+                size = 6 if b != "drive" else 28
+                out[b] = jac[:, :, start : start + size]
+                start += size
+        return out
+
+    def _dynamics(
+        self,
+        function_name: str,
+        q: np.ndarray,
+        qd: np.ndarray,
+        qdd: np.ndarray,
+        drive: DriveParameters | None = None,
+        payload_kg: float | np.ndarray | None = None,
+        friction: bool | np.ndarray = True,
+        friction_speed_scale_rad_s: float = 0.0,
+        check: bool = True,
+        check_ranges: bool = True,
+        threads: int | None = None,
+    ) -> Result:
+        q, qd, qdd = (_as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+        if check:
+            checks.check_finite("qd", qd, tuple(f"qd_{n}" for n in Q_NAMES))
+            checks.check_finite("qdd", qdd, tuple(f"qdd_{n}" for n in Q_NAMES))
+            self.direct_kinematics(q, threads=threads, check_ranges=check_ranges)
+        drive_block, friction_block = self.drive_inputs(
+            q.shape[0], drive, payload_kg, friction, friction_speed_scale_rad_s
+        )
+        function = self.function(function_name)
+        result = Result(function(q, qd, qdd, drive_block, friction_block, threads=threads), function.info.outputs)
+        if check:
+            checks.check_outputs_finite("inverse dynamics", result.array, result.names)
+        return result
+
     def joint_to_actuator_motion(
         self, joints: np.ndarray, joints_d: np.ndarray, joints_dd: np.ndarray, check: bool = True
     ) -> Result:
@@ -253,6 +383,17 @@ class Machine:
             q = result.vector("q_", Q_NAMES)
             self.direct_kinematics(q)
         return result
+
+
+DYNAMICS_FUNCTIONS = {"exact": "inverse_dynamics", "paper": "inverse_dynamics_paper"}
+
+
+def _dynamics_options(options: dict) -> dict:
+    allowed = {"drive", "payload_kg", "friction", "friction_speed_scale_rad_s", "check", "check_ranges", "threads"}
+    unknown = set(options) - allowed
+    if unknown:
+        raise TypeError(f"unknown option(s) {sorted(unknown)}")
+    return options
 
 
 def _matches_bundled(model: Model) -> bool:

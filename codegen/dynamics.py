@@ -1,0 +1,318 @@
+"""Inverse dynamics down to the six motor torques, in the paper's order (eqs. 1-16).
+
+The derivation follows Mianowski, Nazarczuk and Slomkowski (1992), section 3:
+
+1. every body's inertia wrench, gravity included (eqs. 1-3);
+2. Newton-Euler backwards along the wrist, the payload as f_{n+1}, n_{n+1}
+   (eqs. 4-6), giving the wrist joint moments M4..M6;
+3. the reaction f_P at the spherical joint P from the three passive joints
+   beta, alpha, psi, the actuator triangle taken as one link "12" with all its
+   inertia (eqs. 7-8);
+4. the planar actuator loop cut at the joint of rods 7 and 8: the in-plane
+   force f_8' from the passive pivots A and B (eqs. 9-12), then the axial
+   forces of actuators 2 and 3;
+5. the column moment M1 = n1 . z0 from the whole machine, then the lever
+   mechanism's kinetostatics giving actuator 1's force;
+6. motor torques of the ball-screw drives (eq. 13) and of the wrist drive
+   through the coupling matrix (eqs. 15-16), with the friction rule (eq. 14).
+
+The paper's f_P: eqs. (9)-(10) and the text ("upon link 12 in P force -f_P is
+acting") make f_P the force that the triangle (rod 8) exerts on the
+outrigger; eq. (7) is written with the opposite sign. Here f_P is the force
+on the outrigger, and eq. (7) reads f_3 = F_3 + f_4 - f_P.
+
+**Exact versus the paper.** The exact form adds two terms the paper's eqs.
+(13) and (15) drop: the rotor's carrier acceleration J (axis . omega_dot_carrier)
+in the motor torque, and the rod's own axial inertia and weight in the screw
+force (the paper's Q is the axial force at the rod tip alone). Everything
+else (every body's inertia, the rotors' gyroscopic moments on their
+carriers) is in both forms. ``form="paper"`` builds the paper's special case.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from servosizer.model import Model
+
+from .chain import Chain
+from .kinematics import DirectKinematics, derive_direct, derive_motion
+
+#: Runtime drive parameters, in the order of the generated functions' "drive" input block.
+DRIVE_PARAMETERS = (
+    "payload_kg",
+    "payload_Ixx_per_kg",
+    "payload_Iyy_per_kg",
+    "payload_Izz_per_kg",
+    "lead1_m",
+    "lead2_m",
+    "lead3_m",
+    *(f"K{i}{j}" for i in range(1, 4) for j in range(1, 4)),
+    *(f"J{i}_kg_m2" for i in range(1, 7)),
+    *(f"Mt0_{i}_nm" for i in range(1, 7)),
+)
+#: The friction switches, a separate input block (no Jacobian is taken with respect to them).
+FRICTION_PARAMETERS = ("friction_on", "friction_speed_scale_rad_s")
+
+
+def _cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
+    return u.cross(v)
+
+
+def _inverse3(chain: Chain, name: str, m: sp.Matrix) -> sp.Matrix:
+    """Inverse of a 3x3 matrix by its adjugate, as named intermediates."""
+    adj = chain.let_matrix(f"{name}_adj", m.adjugate())
+    det = chain.let(f"{name}_det", (m.row(0) * adj.col(0))[0])
+    return adj / det
+
+
+@dataclass
+class Wrench:
+    """An inertia wrench: force, and moment about the centre of mass (eqs. 1-2)."""
+
+    force: sp.Matrix
+    moment: sp.Matrix
+    point: sp.Matrix
+
+    def moment_about(self, origin: sp.Matrix) -> sp.Matrix:
+        return self.moment + _cross(self.point - origin, self.force)
+
+
+@dataclass
+class Dynamics:
+    chain: Chain
+    kinematics: DirectKinematics
+    drive: sp.Matrix
+    switches: sp.Matrix
+    outputs: dict[str, sp.Expr]
+    motor_torques: list[sp.Expr]
+
+
+def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
+    """Motor torques and joint loads from (q, qd, qdd) and the runtime drive parameters."""
+    if form not in ("exact", "paper"):
+        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+    exact = form == "exact"
+    dk = derive_direct(model)
+    chain = dk.chain
+    spec = model.spec
+    drive = chain.inputs_vector(DRIVE_PARAMETERS)
+    switches = chain.inputs_vector(FRICTION_PARAMETERS)
+    p = dict(zip(DRIVE_PARAMETERS + FRICTION_PARAMETERS, [*drive, *switches], strict=True))
+    g = chain.parameter_vector("g", spec.environment.gravity_m_s2)
+    q, qd, qdd = dk.q, dk.qd, dk.qdd
+    B = dk.bodies
+
+    # -- eqs. (1)-(3): inertia wrenches, gravity entering as an acceleration --------------
+    motion = derive_motion(dk).bodies
+
+    def wrench(name: str, mass: sp.Expr, inertia_local: sp.Matrix) -> Wrench:
+        body = B[name]
+        R = body.rotation
+        omega, omegad = motion[name].omega, motion[name].omegad
+        force = chain.let_matrix(f"F_{name}", mass * (motion[name].a_com - g))
+        # I omega_dot + omega x I omega, evaluated in body axes: R (I (R^T w)).
+        w_b = chain.let_matrix(f"wb_{name}", R.T * omega)
+        wd_b = chain.let_matrix(f"wdb_{name}", R.T * omegad)
+        moment_b = inertia_local * wd_b + _cross(w_b, inertia_local * w_b)
+        moment = chain.let_matrix(f"N_{name}", R * moment_b)
+        return Wrench(force, moment, body.com)
+
+    def rigid(name: str) -> Wrench:
+        body = getattr(spec.bodies, name)
+        xx, yy, zz = (chain.parameter(f"I_{name}_{a}", v) for a, v in zip(("xx", "yy", "zz"), body.inertia_kg_m2))
+        xy, xz, yz = (
+            chain.parameter(f"I_{name}_{a}", v) for a, v in zip(("xy", "xz", "yz"), body.inertia_products_kg_m2)
+        )
+        inertia = sp.Matrix([[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]])
+        return wrench(name, chain.parameter(f"m_{name}", body.mass_kg), inertia)
+
+    def axisymmetric(name: str, which: str, axis: int) -> Wrench:
+        body = getattr(spec.actuators, which)
+        diagonal = [chain.parameter(f"I_{which}_transverse", body.inertia_transverse_kg_m2)] * 3
+        diagonal[axis] = chain.parameter(f"I_{which}_axial", body.inertia_axial_kg_m2)
+        return wrench(name, chain.parameter(f"m_{which}", body.mass_kg), sp.diag(*diagonal))
+
+    W = {name: rigid(name) for name in ("column", "yoke", "outrigger", "carrier", "link4", "link5", "link6")}
+    W["cylinder1"], W["rod1"] = axisymmetric("cylinder1", "cylinder", 0), axisymmetric("rod1", "rod", 0)
+    for n in ("2", "3"):
+        W[f"cylinder{n}"], W[f"rod{n}"] = axisymmetric(f"cylinder{n}", "cylinder", 2), axisymmetric(f"rod{n}", "rod", 2)
+    payload_inertia = p["payload_kg"] * sp.diag(
+        p["payload_Ixx_per_kg"], p["payload_Iyy_per_kg"], p["payload_Izz_per_kg"]
+    )
+    W["payload"] = wrench("payload", p["payload_kg"], payload_inertia)
+
+    # -- drives: motor angles, rotor wrenches --------------------------------------------
+    lead = [p[f"lead{i}_m"] for i in (1, 2, 3)]
+    k = [chain.let(f"k{i + 1}", lead[i] / (2 * sp.pi)) for i in range(3)]
+    K = sp.Matrix(3, 3, [p[f"K{i}{j}"] for i in range(1, 4) for j in range(1, 4)])
+    K_inv = _inverse3(chain, "Kinv", K)
+    J = [p[f"J{i}_kg_m2"] for i in range(1, 7)]
+    motor_speed = [chain.let(f"wm{i + 1}", qd[i] / k[i]) for i in range(3)]
+    motor_accel = [chain.let(f"wdm{i + 1}", qdd[i] / k[i]) for i in range(3)]
+    wrist_speed = chain.let_matrix("wm_wrist", K_inv * qd[3:, 0])
+    wrist_accel = chain.let_matrix("wdm_wrist", K_inv * qdd[3:, 0])
+    motor_speed += list(wrist_speed)
+    motor_accel += list(wrist_accel)
+    # Rotor i spins about its carrier's axis: the cylinders' pivot->tip line, the outrigger's +x.
+    carriers = [
+        ("cylinder1", 0),
+        ("cylinder2", 2),
+        ("cylinder3", 2),
+        ("outrigger", 0),
+        ("outrigger", 0),
+        ("outrigger", 0),
+    ]
+    rotor_axial = []  # J (theta_m_ddot + axis . omega_dot_carrier): the torque the rotor's own inertia takes
+    rotor_moment = []  # d/dt of the rotor's angular momentum: its whole wrench on the carrier
+    for i, (carrier, column) in enumerate(carriers):
+        axis = B[carrier].rotation[:, column]
+        omega, omegad = motion[carrier].omega, motion[carrier].omegad
+        spin = chain.let(f"rotor{i + 1}_spin", axis.dot(omega) + motor_speed[i])
+        axial_accel = chain.let(f"rotor{i + 1}_acc", axis.dot(omegad) + motor_accel[i])
+        rotor_axial.append(chain.let(f"rotor{i + 1}_axial", J[i] * (axial_accel if exact else motor_accel[i])))
+        rotor_moment.append(
+            chain.let_matrix(f"rotor{i + 1}_dH", J[i] * (axial_accel * axis + spin * _cross(omega, axis)))
+        )
+
+    def moment_sum(names: list[str], rotors: list[int], origin: sp.Matrix) -> sp.Matrix:
+        total = sp.zeros(3, 1)
+        for name in names:
+            total += W[name].moment_about(origin)
+        for i in rotors:
+            total += rotor_moment[i]
+        return total
+
+    # -- eqs. (4)-(6): the wrist, from the payload inwards --------------------------------
+    Wc = B["link4"].origin
+    tcp = B["payload"].origin
+    f7 = W["payload"].force
+    n7 = W["payload"].moment  # about the TCP (the payload's centre of mass)
+    f6 = chain.let_matrix("f6", W["link6"].force + f7)
+    n6 = chain.let_matrix("n6", W["link6"].moment_about(Wc) + n7 + _cross(tcp - Wc, f7))
+    f5 = chain.let_matrix("f5", W["link5"].force + f6)
+    n5 = chain.let_matrix("n5", W["link5"].moment_about(Wc) + n6)
+    f4 = chain.let_matrix("f4", W["link4"].force + f5)
+    n4 = chain.let_matrix("n4", W["link4"].moment_about(Wc) + n5)
+    R_O, R_4, R_5 = B["outrigger"].rotation, B["link4"].rotation, B["link5"].rotation
+    M4 = chain.let("M4_joint", R_O[:, 0].dot(n4))
+    M5 = chain.let("M5_joint", R_4[:, 1].dot(n5))
+    M6 = chain.let("M6_joint", R_5[:, 0].dot(n6))
+
+    # -- eqs. (7)-(8): f_P from the passive joints alpha, beta, psi ----------------------
+    D = B["outrigger"].origin
+    A = B["carrier"].origin
+    P = B["rod2"].origin
+    y_Y = B["yoke"].rotation[:, 1]
+    z_C = sp.Matrix([0, 0, 1])
+    y_C = B["column"].rotation[:, 1]
+    # n3 = n3_0 - (P - D) x f_P: moment about D on the outrigger from the yoke (wrist rotors' gyros in N3).
+    n3_0 = chain.let_matrix("n3_0", moment_sum(["outrigger"], [3, 4, 5], D) + n4 + _cross(Wc - D, f4))
+    # n2 = N2 + n3 + (c2 - D) x F2 (the yoke's origin is D, so f3 has no arm).
+    n2_0 = chain.let_matrix("n2_0", W["yoke"].moment_about(D) + n3_0)
+    # Link 12 (carrier, both cylinders, both rods, their rotors) about A: n12 = n12_0 + (P - A) x f_P,
+    # assembled from the two actuators' own sums (S_A about A, S_B about B) and the carrier.
+    Bp = B["cylinder3"].origin
+    S_A = chain.let_matrix("S_A", moment_sum(["cylinder2", "rod2"], [1], A))
+    S_B = chain.let_matrix("S_B", moment_sum(["cylinder3", "rod3"], [2], Bp))
+    F_act7 = chain.let_matrix("F_act7", W["cylinder2"].force + W["rod2"].force)
+    F_act8 = chain.let_matrix("F_act8", W["cylinder3"].force + W["rod3"].force)
+    n12_0 = chain.let_matrix("n12_0", W["carrier"].moment_about(A) + S_A + S_B + _cross(Bp - A, F_act8))
+    # axis . (r x f) = (axis x r) . f: three linear equations M_alpha = M_beta = M_psi = 0.
+    rows = sp.Matrix.vstack(
+        (-_cross(-y_Y, P - D)).T,
+        (-_cross(z_C, P - D)).T,
+        _cross(y_C, P - A).T,
+    )
+    rhs = -sp.Matrix([(-y_Y).dot(n3_0), z_C.dot(n2_0), y_C.dot(n12_0)])
+    fP = chain.let_matrix("fP", _inverse3(chain, "fP_rows", chain.let_matrix("fP_A", rows)) * rhs)
+
+    # -- eqs. (9)-(12): the planar loop cut at the joint of rods 7 and 8 ------------------
+    x_T = B["carrier"].rotation[:, 0]
+    y_T, z_T = B["carrier"].rotation[:, 1], B["carrier"].rotation[:, 2]
+    # Actuator 7 about A: x_T . (S_A + (P - A) x f8) = 0.  Actuator 8 about B: x_T . (S_B - (P - B) x (f8 - fP)) = 0.
+    a_row = _cross(x_T, P - A)
+    b_row = _cross(x_T, P - Bp)
+    # f8' = u y_T + v z_T (in the triangle's plane; its normal part is hyperstatic and irrelevant).
+    m11, m12 = chain.let("loop_m11", a_row.dot(y_T)), chain.let("loop_m12", a_row.dot(z_T))
+    m21, m22 = chain.let("loop_m21", -b_row.dot(y_T)), chain.let("loop_m22", -b_row.dot(z_T))
+    r1 = chain.let("loop_r1", -x_T.dot(S_A))
+    r2 = chain.let("loop_r2", -x_T.dot(S_B) - b_row.dot(fP))
+    det = chain.let("loop_det", m11 * m22 - m12 * m21)
+    u = chain.let("loop_u", (r1 * m22 - m12 * r2) / det)
+    v = chain.let("loop_v", (m11 * r2 - m21 * r1) / det)
+    f8 = chain.let_matrix("f78", u * y_T + v * z_T)
+    x7 = B["cylinder2"].rotation[:, 2]
+    x8 = B["cylinder3"].rotation[:, 2]
+    # Axial load at each rod tip, positive when it pushes the rod in (the paper's Q is its negative).
+    q_tip2 = chain.let("Qtip2", f8.dot(x7))
+    q_tip3 = chain.let("Qtip3", (fP - f8).dot(x8))
+
+    # -- the column moment M1 = n1 . z0 and the lever mechanism ----------------------------
+    # n1 = N1 + c1 x F1 + (n2 + D x f2) + (n12 + A x f12): the column with its two children, the
+    # yoke at D and link 12 at A, whose joint loads are now known (moments about the world origin).
+    f3 = chain.let_matrix("f3", W["outrigger"].force + f4 - fP)  # eq. (7), f_P on the outrigger
+    f2 = chain.let_matrix("f2", W["yoke"].force + f3)
+    n2 = n2_0 - _cross(P - D, fP)
+    f12 = chain.let_matrix("f12", W["carrier"].force + F_act7 + F_act8 + fP)
+    n12 = n12_0 + _cross(P - A, fP)
+    n1 = W["column"].moment_about(sp.zeros(3, 1)) + n2 + _cross(D, f2) + n12 + _cross(A, f12)
+    M_column = chain.let("M_column", z_C.dot(n1))
+    E = B["cylinder1"].origin
+    L = B["rod1"].origin
+    S_E = chain.let("S_E", z_C.dot(moment_sum(["cylinder1", "rod1"], [0], E)))
+    # f: force of rod 1 on the column at L (horizontal).  Column: z . (L x f) = M_column.
+    # Actuator 1 about the vertical through E: z . ((L - E) x (-f)) = S_E.
+    EL = L - E
+    l11, l12 = -L[1], L[0]
+    l21, l22 = EL[1], -EL[0]
+    det_l = chain.let("lever_det", l11 * l22 - l12 * l21)
+    fL_x = chain.let("fL_x", (M_column * l22 - l12 * S_E) / det_l)
+    fL_y = chain.let("fL_y", (l11 * S_E - l21 * M_column) / det_l)
+    x1 = B["cylinder1"].rotation[:, 0]
+    q_tip1 = chain.let("Qtip1", fL_x * x1[0] + fL_y * x1[1])
+
+    # -- eq. (13): screw forces and ball-screw motor torques -------------------------------
+    q_tip = [q_tip1, q_tip2, q_tip3]
+    rod_axis = [x1, x7, x8]
+    screw_force = []
+    for i in range(3):
+        rod_inertia = W[f"rod{i + 1}"].force.dot(rod_axis[i])  # m (a_c - g) . x
+        screw_force.append(chain.let(f"Q{i + 1}", q_tip[i] + rod_inertia if exact else q_tip[i]))
+
+    # -- eq. (14): friction, with the band at rest; a smooth option for gradients ---------
+    on = p["friction_on"]
+    scale = p["friction_speed_scale_rad_s"]
+    smooth = sp.Piecewise((1, sp.Gt(scale, 0)), (0, True))
+    friction, band = [], []
+    for i in range(6):
+        Mt0 = p[f"Mt0_{i + 1}_nm"]
+        w, wd = motor_speed[i], motor_accel[i]
+        at_rest = sp.Piecewise((1, sp.Eq(w, 0)), (0, True))
+        sign_rule = sp.sign(w) + at_rest * sp.sign(wd)
+        smooth_rule = sp.tanh(w / (scale + 1 - smooth))
+        friction.append(chain.let(f"Mt{i + 1}", on * Mt0 * (smooth * smooth_rule + (1 - smooth) * sign_rule)))
+        both_zero = at_rest * sp.Piecewise((1, sp.Eq(wd, 0)), (0, True))
+        band.append(chain.let(f"band{i + 1}", on * Mt0 * (1 - smooth) * both_zero))
+
+    # -- eqs. (15)-(16): the wrist drive through K ---------------------------------------
+    joint_moments = sp.Matrix([M4, M5, M6])
+    wrist_load = K.T * joint_moments
+    torques = [chain.let(f"M{i + 1}", rotor_axial[i] + k[i] * screw_force[i] + friction[i]) for i in range(3)]
+    torques += [chain.let(f"M{i + 4}", rotor_axial[i + 3] + wrist_load[i] + friction[i + 3]) for i in range(3)]
+
+    outputs: dict[str, sp.Expr] = {f"M{i + 1}": torques[i] for i in range(6)}
+    outputs.update({f"band{i + 1}": band[i] for i in range(6)})
+    outputs.update({f"w{i + 1}": motor_speed[i] for i in range(6)})
+    outputs.update({f"wd{i + 1}": motor_accel[i] for i in range(6)})
+    outputs.update({f"Q{i + 1}": screw_force[i] for i in range(3)})
+    outputs.update({"Q4": M4, "Q5": M5, "Q6": M6})
+    outputs.update({f"Qtip{i + 1}": q_tip[i] for i in range(3)})
+    outputs["M_column"] = M_column
+    outputs.update({f"fP_{a}": fP[j] for j, a in enumerate("xyz")})
+    outputs.update({"fL_x": fL_x, "fL_y": fL_y})
+    outputs.update({f"f78_{a}": f8[j] for j, a in enumerate("xyz")})
+    outputs.update({f"Mt{i + 1}": friction[i] for i in range(6)})
+    return Dynamics(chain, dk, drive, switches, outputs, torques)
