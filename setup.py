@@ -21,8 +21,17 @@ GENERATED = Path("generated") / "reference"
 SOURCES = json.loads((HERE / GENERATED / "manifest.json").read_text())["sources"]
 
 
-def _parallel_compile(self, sources, output_dir=None, macros=None, include_dirs=None, debug=0,
-                      extra_preargs=None, extra_postargs=None, depends=None):
+def _parallel_compile(
+    self,
+    sources,
+    output_dir=None,
+    macros=None,
+    include_dirs=None,
+    debug=0,
+    extra_preargs=None,
+    extra_postargs=None,
+    depends=None,
+):
     macros, objects, extra_postargs, pp_opts, build = self._setup_compile(
         output_dir, macros, include_dirs, sources, depends, extra_postargs
     )

@@ -102,7 +102,7 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
     switches = chain.inputs_vector(FRICTION_PARAMETERS)
     p = dict(zip(DRIVE_PARAMETERS + FRICTION_PARAMETERS, [*drive, *switches], strict=True))
     g = chain.parameter_vector("g", spec.environment.gravity_m_s2)
-    q, qd, qdd = dk.q, dk.qd, dk.qdd
+    qd, qdd = dk.qd, dk.qdd
     B = dk.bodies
 
     # -- eqs. (1)-(3): inertia wrenches, gravity entering as an acceleration --------------
@@ -122,9 +122,12 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
 
     def rigid(name: str) -> Wrench:
         body = getattr(spec.bodies, name)
-        xx, yy, zz = (chain.parameter(f"I_{name}_{a}", v) for a, v in zip(("xx", "yy", "zz"), body.inertia_kg_m2))
+        xx, yy, zz = (
+            chain.parameter(f"I_{name}_{a}", v) for a, v in zip(("xx", "yy", "zz"), body.inertia_kg_m2, strict=True)
+        )
         xy, xz, yz = (
-            chain.parameter(f"I_{name}_{a}", v) for a, v in zip(("xy", "xz", "yz"), body.inertia_products_kg_m2)
+            chain.parameter(f"I_{name}_{a}", v)
+            for a, v in zip(("xy", "xz", "yz"), body.inertia_products_kg_m2, strict=True)
         )
         inertia = sp.Matrix([[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]])
         return wrench(name, chain.parameter(f"m_{name}", body.mass_kg), inertia)

@@ -119,24 +119,21 @@ def test_check_flags_stale_directory(tmp_path: Path) -> None:
 
     copy = tmp_path / "reference"
     shutil.copytree(GENERATED, copy, ignore=shutil.ignore_patterns("*.so"))
-    ok = subprocess.run(
-        [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)],
-        capture_output=True,
-        text=True,
-    )
+
+    def check() -> subprocess.CompletedProcess:
+        command = [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)]
+        return subprocess.run(command, capture_output=True, text=True)
+
+    ok = check()
     assert ok.returncode == 0, ok.stderr
     text = (copy / "batch_direct_kinematics.c").read_text()
     (copy / "batch_direct_kinematics.c").write_text(text.replace("w1=", "w1 =", 1))
-    bad = subprocess.run(
-        [sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)],
-        capture_output=True,
-        text=True,
-    )
+    bad = check()
     assert bad.returncode != 0
     assert "stale" in bad.stderr and "batch_direct_kinematics.c" in bad.stderr
     (copy / "batch_direct_kinematics.c").write_text(text)
     (copy / "batch_old_function.c").write_text("/* DO NOT EDIT: left over from an older model */\n")
-    left = subprocess.run([sys.executable, "-m", "servosizer.cli", "generate", "--check", "--out", str(copy)], capture_output=True, text=True)
+    left = check()
     assert left.returncode != 0 and "batch_old_function.c" in left.stderr
 
 
