@@ -152,6 +152,75 @@ def ik(poses: str, output: str, model_path: str | None, code_dir: str | None) ->
     click.echo(f"wrote {len(table.rows)} rows to {output}")
 
 
+DYNAMICS_COLUMNS = (
+    *(f"M{i}" for i in range(1, 7)),
+    *(f"Q{i}" for i in range(1, 7)),
+    "fP_x",
+    "fP_y",
+    "fP_z",
+    *(f"w{i}" for i in range(1, 7)),
+    *(f"band{i}" for i in range(1, 7)),
+    "M_column",
+)
+
+
+@main.command()
+@click.argument("states", type=click.Path(exists=True, dir_okay=False))
+@click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="Output CSV.")
+@model_option
+@code_dir_option
+@click.option(
+    "--form",
+    type=click.Choice(["exact", "paper"]),
+    default="exact",
+    show_default=True,
+    help="exact, or the paper's eqs. (13), (15) as printed.",
+)
+@click.option(
+    "--friction-speed-scale",
+    type=float,
+    default=0.0,
+    show_default=True,
+    help="rad/s; > 0 replaces the sign rule by Mt0 tanh(w / scale).",
+)
+def dynamics(
+    states: str, output: str, model_path: str | None, code_dir: str | None, form: str, friction_speed_scale: float
+) -> None:
+    """Inverse dynamics of every row of STATES: motor torques and joint loads.
+
+    Columns read: q_*, qd_*, qdd_* for s1, s2, s3, th4, th5, th6, and optionally payload_kg
+    (default: the model's payload; its inertia scales with the mass) and friction (0/1,
+    default 1). Columns added: M1..M6 (motor torques, N m), Q1..Q3 (screw forces, N), Q4..Q6
+    (wrist joint moments, N m), fP_x, fP_y, fP_z (force of the actuator triangle on the
+    outrigger at P, N, world), w1..w6 (motor speeds, rad/s), band1..band6 (half-width of the
+    friction band of a drive at rest, N m) and M_column (the column moment, N m).
+    """
+    machine = _load_machine(model_path, code_dir)
+    try:
+        table = read_table(states)
+        q = table.columns([f"q_{n}" for n in Q_NAMES])
+        qd = table.columns([f"qd_{n}" for n in Q_NAMES])
+        qdd = table.columns([f"qdd_{n}" for n in Q_NAMES])
+        payload = table.columns(["payload_kg"])[:, 0] if "payload_kg" in table.header else None
+        friction = table.columns(["friction"])[:, 0] if "friction" in table.header else True
+        result = machine.inverse_dynamics(
+            q,
+            qd,
+            qdd,
+            payload_kg=payload,
+            friction=friction,
+            form=form,
+            friction_speed_scale_rad_s=friction_speed_scale,
+        )
+    except KinematicsError as error:
+        fail(_row_message(error, states))
+    except (TableError, ValueError) as error:
+        fail(str(error))
+    values = np.stack([result[n] for n in DYNAMICS_COLUMNS], axis=1)
+    write_table_atomically(output, *extend_table(table, DYNAMICS_COLUMNS, values))
+    click.echo(f"wrote {len(table.rows)} rows to {output}")
+
+
 @main.command()
 @model_option
 @code_dir_option

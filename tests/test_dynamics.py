@@ -1,0 +1,418 @@
+"""Inverse dynamics against the independent reference cases and against physics no formula of ours wrote."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from servosizer.checks import InvalidInputError
+from servosizer.cli import main
+from servosizer.drives import DriveParameters
+from servosizer.machine import BODY_NAMES, Q_NAMES, Machine
+
+from .conftest import ROOT, random_states
+
+CASES = ROOT / "tests" / "data" / "reference-cases.csv"
+MOTORS = tuple("123456")
+
+
+def reference_cases() -> dict[str, np.ndarray]:
+    with open(CASES, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    return {key: np.array([float(r[key]) for r in rows]) for key in rows[0]}
+
+
+def states_of(cases: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    return tuple(np.stack([cases[f"{p}_{n}"] for n in Q_NAMES], axis=1) for p in ("q", "qd", "qdd"))
+
+
+# -- separate code: mass properties and energies from body velocities --------------------------
+def mass_properties(machine: Machine, payload_kg: float) -> dict[str, tuple[float, np.ndarray]]:
+    """Each body's mass and inertia about its centre of mass in body axes, read from the model."""
+    spec = machine.model.spec
+    out = {}
+    for name in ("column", "yoke", "outrigger", "carrier", "link4", "link5", "link6"):
+        body = getattr(spec.bodies, name)
+        xx, yy, zz = body.inertia_kg_m2
+        xy, xz, yz = body.inertia_products_kg_m2
+        out[name] = (body.mass_kg, np.array([[xx, -xy, -xz], [-xy, yy, -yz], [-xz, -yz, zz]]))
+    for i in ("1", "2", "3"):
+        axis = 0 if i == "1" else 2
+        for part, body in (("cylinder", spec.actuators.cylinder), ("rod", spec.actuators.rod)):
+            inertia = np.full(3, body.inertia_transverse_kg_m2)
+            inertia[axis] = body.inertia_axial_kg_m2
+            out[f"{part}{i}"] = (body.mass_kg, np.diag(inertia))
+    per_kg = np.array(spec.payload.inertia_kg_m2) / spec.payload.mass_kg
+    out["payload"] = (payload_kg, np.diag(per_kg * payload_kg))
+    return out
+
+
+#: Each rotor's carrier and the column of the carrier's rotation that is its spin axis.
+ROTORS = (("cylinder1", 0), ("cylinder2", 2), ("cylinder3", 2), ("outrigger", 0), ("outrigger", 0), ("outrigger", 0))
+
+
+def energy_and_rate(machine: Machine, q, qd, qdd, payload_kg: float) -> tuple[np.ndarray, np.ndarray]:
+    """Kinetic + potential energy (J) and its exact time derivative (W), from the body motion."""
+    poses = machine.body_poses(q)
+    motion = machine.body_motion(q, qd, qdd)
+    drive = DriveParameters.from_model(machine.model)
+    wm, wdm = drive.motor_rates(qd), drive.motor_rates(qdd)
+    g = np.array(machine.model.spec.environment.gravity_m_s2)
+    energy = np.zeros(q.shape[0])
+    rate = np.zeros(q.shape[0])
+    for name, (mass, inertia_body) in mass_properties(machine, payload_kg).items():
+        R = poses.rotation(f"{name}.")
+        inertia = np.einsum("nij,jk,nlk->nil", R, inertia_body, R)
+        v, a = motion.vector(f"{name}.vc_"), motion.vector(f"{name}.ac_")
+        w, wd = motion.vector(f"{name}.omega_"), motion.vector(f"{name}.omegad_")
+        c = poses.vector(f"{name}.com_")
+        iw = np.einsum("nij,nj->ni", inertia, w)
+        energy += 0.5 * mass * np.sum(v * v, axis=1) + 0.5 * np.sum(w * iw, axis=1) - mass * c @ g
+        rate += mass * np.sum(v * a, axis=1) + np.sum(w * np.einsum("nij,nj->ni", inertia, wd), axis=1) - mass * v @ g
+    for i, (carrier, column) in enumerate(ROTORS):
+        axis = poses.rotation(f"{carrier}.")[:, :, column]
+        spin = np.sum(axis * motion.vector(f"{carrier}.omega_"), axis=1) + wm[:, i]
+        spin_rate = np.sum(axis * motion.vector(f"{carrier}.omegad_"), axis=1) + wdm[:, i]
+        rotor_inertia = drive.rotor_inertia_kg_m2[i]
+        energy += 0.5 * rotor_inertia * spin**2
+        rate += rotor_inertia * spin * spin_rate
+    return energy, rate
+
+
+def smooth_motion(q0: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    a = np.array([0.03, 0.04, 0.035, 0.6, 0.4, 0.8])
+    w = np.array([2.1, 3.3, 2.7, 1.9, 2.4, 3.6])
+    phi = np.array([0.3, 1.1, 2.0, 0.5, 1.7, 0.2])
+    arg = w * t[:, None] + phi
+    return q0 + a * np.sin(arg), a * w * np.cos(arg), -a * w**2 * np.sin(arg)
+
+
+# -- the tests -----------------------------------------------------------------------------
+def test_reference_cases(machine: Machine) -> None:
+    """The independent multibody program's motor torques and wrist joint moments, to 1e-9 relative."""
+    cases = reference_cases()
+    q, qd, qdd = states_of(cases)
+    result = machine.inverse_dynamics(q, qd, qdd, payload_kg=cases["payload_kg"], friction=cases["friction"])
+    for name in (*(f"M{i}" for i in MOTORS), "Q4", "Q5", "Q6"):
+        relative = np.abs(result[name] - cases[name]) / np.abs(cases[name])
+        assert relative.max() <= 1e-9, (name, relative.max())
+
+
+def test_power_balance_on_smooth_trajectories(machine: Machine) -> None:
+    """Sum of motor torque x motor speed = d(kinetic + potential)/dt + friction power."""
+    for seed, payload in ((1, 10.0), (2, 0.0), (3, 17.5)):
+        q0 = random_states(machine, 1, seed=seed)[0] - smooth_motion(np.zeros(6), np.zeros(1))[0][0]
+        t = np.linspace(0.0, 0.4, 81)
+        q, qd, qdd = smooth_motion(q0, t)
+        result = machine.inverse_dynamics(q, qd, qdd, payload_kg=payload, friction=True)
+        motor = result.vector("M", MOTORS)
+        speed = result.vector("w", MOTORS)
+        friction = result.vector("Mt", MOTORS)
+        input_power = np.sum(motor * speed, axis=1)
+        friction_power = np.sum(friction * speed, axis=1)
+        energy, rate = energy_and_rate(machine, q, qd, qdd, payload)
+        scale = np.abs(motor * speed).sum(axis=1).max()
+        assert np.abs(input_power - friction_power - rate).max() <= 1e-8 * scale
+        assert np.abs(friction_power).max() > 0
+        # The paper's simplified form does not balance: it drops inertia the machine has.
+        paper = machine.inverse_dynamics(q, qd, qdd, payload_kg=payload, friction=True, form="paper")
+        paper_power = np.sum(paper.vector("M", MOTORS) * speed, axis=1)
+        assert np.abs(paper_power - friction_power - rate).max() > 1e-3 * scale
+        # The energy rate formula itself, against the energy differentiated numerically.
+        numeric = np.gradient(energy, t, edge_order=2)
+        assert np.abs(numeric[2:-2] - rate[2:-2]).max() <= 2e-3 * np.abs(rate).max()
+
+
+def test_kinetic_energy_is_the_mass_matrix_quadratic_form(machine: Machine) -> None:
+    """1/2 qd^T M qd from the torques' Jacobian equals the kinetic energy of every body and rotor."""
+    q = random_states(machine, 40, seed=6)
+    qd = np.random.default_rng(6).uniform(-1, 1, q.shape)
+    zeros = np.zeros_like(q)
+    jac = machine.motor_torque_jacobians(q, qd, zeros, friction=False)
+    drive = DriveParameters.from_model(machine.model)
+    # tau = G^-T (M_qq qdd + h): G maps qd to motor speeds.
+    G = np.zeros((6, 6))
+    G[:3, :3] = np.diag(1 / drive.screw_ratio_m_rad)
+    G[3:, 3:] = np.linalg.inv(np.asarray(drive.wrist_reduction))
+    mass = np.einsum("ji,njk->nik", G, jac["qdd"])
+    assert np.abs(mass - mass.transpose(0, 2, 1)).max() <= 1e-10 * np.abs(mass).max()
+    assert (np.linalg.eigvalsh(0.5 * (mass + mass.transpose(0, 2, 1)))[:, 0] > 0).all()
+    energy_g0, _ = energy_and_rate(machine, q, qd, zeros, 10.0)
+    potential, _ = energy_and_rate(machine, q, zeros, zeros, 10.0)
+    kinetic = 0.5 * np.einsum("ni,nij,nj->n", qd, mass, qd)
+    assert np.allclose(energy_g0 - potential, kinetic, rtol=1e-10, atol=0)
+
+
+def test_mass_matrix_positive_definite_over_the_workspace(machine: Machine) -> None:
+    q = random_states(machine, 300, seed=12)
+    zeros = np.zeros_like(q)
+    jac = machine.motor_torque_jacobians(q, zeros, zeros, friction=False)
+    drive = DriveParameters.from_model(machine.model)
+    G = np.zeros((6, 6))
+    G[:3, :3] = np.diag(1 / drive.screw_ratio_m_rad)
+    G[3:, 3:] = np.linalg.inv(np.asarray(drive.wrist_reduction))
+    # In motor coordinates: tau = (d tau / d qdd) G^-1 theta_m_ddot + ...
+    motor_mass = jac["qdd"] @ np.linalg.inv(G)
+    assert np.abs(motor_mass - motor_mass.transpose(0, 2, 1)).max() <= 1e-10 * np.abs(motor_mass).max()
+    assert (np.linalg.eigvalsh(motor_mass)[:, 0] > 0).all()
+
+
+def test_fP_by_the_equilibrium_of_the_outrigger_with_its_wrist(machine: Machine) -> None:
+    """With the generated f_P, the passive joints alpha, beta and psi carry no moment about their axes."""
+    cases = reference_cases()
+    q, qd, qdd = states_of(cases)
+    result = machine.inverse_dynamics(q, qd, qdd, payload_kg=cases["payload_kg"], friction=cases["friction"])
+    fP = result.vector("fP_")
+    poses = machine.body_poses(q)
+    motion = machine.body_motion(q, qd, qdd)
+    drive = DriveParameters.from_model(machine.model)
+    wm, wdm = drive.motor_rates(qd), drive.motor_rates(qdd)
+    g = np.array(machine.model.spec.environment.gravity_m_s2)
+    n = q.shape[0]
+    moments: dict[str, np.ndarray] = {}
+    forces: dict[str, np.ndarray] = {}
+    payload = cases["payload_kg"]
+    for k in range(n):
+        props = mass_properties(machine, payload[k])
+        for name in BODY_NAMES:
+            mass, inertia_body = props[name]
+            R = poses.rotation(f"{name}.")[k]
+            inertia = R @ inertia_body @ R.T
+            w, wd = motion.vector(f"{name}.omega_")[k], motion.vector(f"{name}.omegad_")[k]
+            forces.setdefault(name, np.zeros((n, 3)))[k] = mass * (motion.vector(f"{name}.ac_")[k] - g)
+            moments.setdefault(name, np.zeros((n, 3)))[k] = inertia @ wd + np.cross(w, inertia @ w)
+    rotor = np.zeros((6, n, 3))
+    for i, (carrier, column) in enumerate(ROTORS):
+        axis = poses.rotation(f"{carrier}.")[:, :, column]
+        w, wd = motion.vector(f"{carrier}.omega_"), motion.vector(f"{carrier}.omegad_")
+        spin = np.sum(axis * w, axis=1) + wm[:, i]
+        J = drive.rotor_inertia_kg_m2[i]
+        rotor[i] = J * ((np.sum(axis * wd, axis=1) + wdm[:, i])[:, None] * axis + spin[:, None] * np.cross(w, axis))
+
+    def about(names: list[str], point: np.ndarray) -> np.ndarray:
+        total = np.zeros((n, 3))
+        for name in names:
+            total += moments[name] + np.cross(poses.vector(f"{name}.com_") - point, forces[name])
+        return total
+
+    D = poses.vector("outrigger.origin_")
+    A = poses.vector("carrier.origin_")
+    P = poses.vector("rod2.origin_")
+    wrist = ["outrigger", "link4", "link5", "link6", "payload"]
+    n3 = about(wrist, D) + rotor[3] + rotor[4] + rotor[5] - np.cross(P - D, fP)
+    n2 = n3 + about(["yoke"], D)
+    n12 = about(["carrier", "cylinder2", "rod2", "cylinder3", "rod3"], A) + rotor[1] + rotor[2] + np.cross(P - A, fP)
+    y_Y = poses.rotation("yoke.")[:, :, 1]
+    y_C = poses.rotation("column.")[:, :, 1]
+    scale = np.abs(n3).max()
+    assert np.abs(np.sum(n3 * y_Y, axis=1)).max() <= 1e-10 * scale
+    assert np.abs(n2[:, 2]).max() <= 1e-10 * scale
+    assert np.abs(np.sum(n12 * y_C, axis=1)).max() <= 1e-10 * scale
+
+
+def test_virtual_power_gives_the_same_motor_torques(machine: Machine) -> None:
+    """A second algorithm: generalized forces from partial velocities (Kane), no loop cut."""
+    q = random_states(machine, 30, seed=13)
+    rng = np.random.default_rng(13)
+    qd, qdd = rng.uniform(-1, 1, q.shape), rng.uniform(-4, 4, q.shape)
+    payload = 7.0
+    drive = DriveParameters.from_model(machine.model)
+    poses = machine.body_poses(q)
+    motion = machine.body_motion(q, qd, qdd)
+    partial = [machine.body_motion(q, np.tile(np.eye(6)[k], (q.shape[0], 1)), np.zeros_like(q)) for k in range(6)]
+    g = np.array(machine.model.spec.environment.gravity_m_s2)
+    generalized = np.zeros_like(q)
+    for name, (mass, inertia_body) in mass_properties(machine, payload).items():
+        R = poses.rotation(f"{name}.")
+        inertia = np.einsum("nij,jk,nlk->nil", R, inertia_body, R)
+        w, wd = motion.vector(f"{name}.omega_"), motion.vector(f"{name}.omegad_")
+        force = mass * (motion.vector(f"{name}.ac_") - g)
+        moment = np.einsum("nij,nj->ni", inertia, wd) + np.cross(w, np.einsum("nij,nj->ni", inertia, w))
+        for k in range(6):
+            generalized[:, k] += np.sum(partial[k].vector(f"{name}.vc_") * force, axis=1)
+            generalized[:, k] += np.sum(partial[k].vector(f"{name}.omega_") * moment, axis=1)
+    G_inv_wrist = np.linalg.inv(np.asarray(drive.wrist_reduction))
+    wm, wdm = drive.motor_rates(qd), drive.motor_rates(qdd)
+    for i, (carrier, column) in enumerate(ROTORS):
+        axis = poses.rotation(f"{carrier}.")[:, :, column]
+        w, wd = motion.vector(f"{carrier}.omega_"), motion.vector(f"{carrier}.omegad_")
+        J = drive.rotor_inertia_kg_m2[i]
+        spin = np.sum(axis * w, axis=1) + wm[:, i]
+        dH = J * ((np.sum(axis * wd, axis=1) + wdm[:, i])[:, None] * axis + spin[:, None] * np.cross(w, axis))
+        for k in range(6):
+            if i < 3:
+                d_motor = 1 / drive.screw_ratio_m_rad[i] if k == i else 0.0
+            else:
+                d_motor = G_inv_wrist[i - 3, k - 3] if k >= 3 else 0.0
+            generalized[:, k] += np.sum((partial[k].vector(f"{carrier}.omega_") + d_motor * axis) * dH, axis=1)
+    # Motor torques: tau = G^-T Q, G = diag(1/k) (+) K^-1, so tau_screw = k Q, tau_wrist = K^T Q.
+    expected = np.hstack(
+        [generalized[:, :3] * drive.screw_ratio_m_rad, generalized[:, 3:] @ np.asarray(drive.wrist_reduction)]
+    )
+    torques = machine.motor_torques(q, qd, qdd, payload_kg=payload, friction=False)
+    assert np.abs(torques - expected).max() <= 1e-9 * np.abs(expected).max()
+
+
+@pytest.mark.parametrize("block", ["q", "qd", "qdd", "drive"])
+def test_jacobians_against_central_differences(machine: Machine, block: str) -> None:
+    q = random_states(machine, 6, seed=17)
+    rng = np.random.default_rng(17)
+    qd, qdd = rng.uniform(-1, 1, q.shape), rng.uniform(-4, 4, q.shape)
+    options = {"friction": True, "friction_speed_scale_rad_s": 5.0, "payload_kg": 8.0}
+    jac = machine.motor_torque_jacobians(q, qd, qdd, **options)
+    assert np.allclose(jac["torque"], machine.motor_torques(q, qd, qdd, **options), rtol=1e-13, atol=1e-13)
+    drive = DriveParameters.from_model(machine.model)
+    if block == "drive":
+        base = drive.vector()
+        base[0] = 8.0
+        for k in range(base.size):
+            h = 1e-6 * max(abs(base[k]), 1e-3)
+            values = []
+            for sign in (1, -1):
+                v = base.copy()
+                v[k] += sign * h
+                changed = DriveParameters(
+                    payload_kg=v[0],
+                    payload_inertia_per_kg_m2=tuple(v[1:4]),
+                    lead_m=tuple(v[4:7]),
+                    wrist_reduction=tuple(map(tuple, v[7:16].reshape(3, 3))),
+                    rotor_inertia_kg_m2=tuple(v[16:22]),
+                    friction_torque_nm=tuple(v[22:28]),
+                )
+                values.append(
+                    machine.motor_torques(
+                        q, qd, qdd, drive=changed, payload_kg=v[0], friction=True, friction_speed_scale_rad_s=5.0
+                    )
+                )
+            fd = (values[0] - values[1]) / (2 * h)
+            column = jac["drive"][:, :, k]
+            assert np.abs(fd - column).max() <= 1e-6 * max(np.abs(column).max(), 1.0), k
+        return
+    x = {"q": q, "qd": qd, "qdd": qdd}
+    for k in range(6):
+        h = 1e-6
+        args = []
+        for sign in (1, -1):
+            moved = {name: value.copy() for name, value in x.items()}
+            moved[block][:, k] += sign * h
+            args.append(machine.motor_torques(moved["q"], moved["qd"], moved["qdd"], **options))
+        fd = (args[0] - args[1]) / (2 * h)
+        scale = np.abs(jac[block][:, :, k]).max()
+        assert np.abs(fd - jac[block][:, :, k]).max() <= 1e-6 * max(scale, 1.0), (block, k)
+
+
+def test_paper_form_differs_by_exactly_the_dropped_terms(machine: Machine) -> None:
+    """exact - paper = J axis . omega_dot_carrier (every drive) + k m_rod (a_rod - g) . axis (screws)."""
+    cases = reference_cases()
+    q, qd, qdd = states_of(cases)
+    options = {"payload_kg": cases["payload_kg"], "friction": cases["friction"]}
+    exact = machine.inverse_dynamics(q, qd, qdd, **options)
+    paper = machine.inverse_dynamics(q, qd, qdd, form="paper", **options)
+    poses = machine.body_poses(q)
+    motion = machine.body_motion(q, qd, qdd)
+    drive = DriveParameters.from_model(machine.model)
+    rod = machine.model.spec.actuators.rod
+    g = np.array(machine.model.spec.environment.gravity_m_s2)
+    for i, (carrier, column) in enumerate(ROTORS):
+        axis = poses.rotation(f"{carrier}.")[:, :, column]
+        dropped = drive.rotor_inertia_kg_m2[i] * np.sum(axis * motion.vector(f"{carrier}.omegad_"), axis=1)
+        if i < 3:
+            rod_axis = poses.rotation(f"cylinder{i + 1}.")[:, :, column]
+            rod_force = rod.mass_kg * np.sum((motion.vector(f"rod{i + 1}.ac_") - g) * rod_axis, axis=1)
+            dropped += drive.screw_ratio_m_rad[i] * rod_force
+            assert np.allclose(exact[f"Q{i + 1}"] - paper[f"Q{i + 1}"], rod_force, rtol=1e-9, atol=1e-9)
+        difference = exact[f"M{i + 1}"] - paper[f"M{i + 1}"]
+        assert np.allclose(difference, dropped, rtol=1e-9, atol=1e-12), i
+    # Measured against each motor's peak torque over these states, the paper's form is off by
+    # 0.06 % (motor 4) to 1.1 % (motor 3): small, but not negligible for the screw drives.
+    relative = np.abs(exact.vector("M", MOTORS) - paper.vector("M", MOTORS)).max(axis=0) / np.abs(
+        exact.vector("M", MOTORS)
+    ).max(axis=0)
+    assert relative.min() > 5e-4 and relative.max() < 0.02
+
+
+def test_friction_rule(machine: Machine) -> None:
+    """Eq. (14): sign of the speed; at zero speed the sign of the acceleration; at rest a band."""
+    q = random_states(machine, 3, seed=19)
+    qd = np.array([[0.1, 0.0, 0.0, -0.5, 0.0, 0.0]] * 3)
+    qdd = np.array([[0.0, 2.0, 0.0, 0.0, -1.0, 0.0]] * 3)
+    with_friction = machine.inverse_dynamics(q, qd, qdd, friction=True)
+    without = machine.inverse_dynamics(q, qd, qdd, friction=False)
+    drive = DriveParameters.from_model(machine.model)
+    Mt0 = np.asarray(drive.friction_torque_nm)
+    speed = drive.motor_rates(qd)[0]
+    accel = drive.motor_rates(qdd)[0]
+    expected_sign = np.where(speed != 0, np.sign(speed), np.sign(accel))
+    difference = with_friction.vector("M", MOTORS) - without.vector("M", MOTORS)
+    assert np.allclose(difference, Mt0 * expected_sign, rtol=1e-12, atol=1e-14)
+    at_rest = (speed == 0) & (accel == 0)
+    assert at_rest.any()
+    assert np.array_equal(with_friction.vector("band", MOTORS)[0], np.where(at_rest, Mt0, 0.0))
+    smooth = machine.inverse_dynamics(q, qd, qdd, friction=True, friction_speed_scale_rad_s=3.0)
+    smooth_difference = smooth.vector("M", MOTORS) - without.vector("M", MOTORS)
+    assert np.allclose(smooth_difference, Mt0 * np.tanh(speed / 3.0), rtol=1e-12, atol=1e-14)
+    assert not smooth.vector("band", MOTORS).any()
+
+
+def test_torques_are_affine_in_the_payload(machine: Machine) -> None:
+    q = random_states(machine, 10, seed=23)
+    rng = np.random.default_rng(23)
+    qd, qdd = rng.uniform(-1, 1, q.shape), rng.uniform(-4, 4, q.shape)
+    m0, m1, m2 = (machine.motor_torques(q, qd, qdd, payload_kg=p, friction=False) for p in (0.0, 5.0, 10.0))
+    assert np.abs((m2 - m1) - (m1 - m0)).max() <= 1e-12 * np.abs(m2).max()
+    assert np.abs(m1 - m0).min() > 0
+
+
+def test_motor_speeds(machine: Machine) -> None:
+    q = random_states(machine, 4, seed=29)
+    qd = np.random.default_rng(29).uniform(-1, 1, q.shape)
+    result = machine.inverse_dynamics(q, qd, np.zeros_like(q))
+    drive = DriveParameters.from_model(machine.model)
+    assert np.allclose(result.vector("w", MOTORS)[:, :3], qd[:, :3] * 2 * np.pi / 0.010, rtol=1e-14)
+    K = np.asarray(drive.wrist_reduction)
+    assert np.allclose(result.vector("w", MOTORS)[:, 3:] @ K.T, qd[:, 3:], rtol=1e-13, atol=1e-15)
+
+
+def test_bad_dynamics_inputs_are_named(machine: Machine) -> None:
+    q = random_states(machine, 5, seed=31)
+    qd, qdd = np.zeros_like(q), np.zeros_like(q)
+    bad = qdd.copy()
+    bad[3, 4] = np.inf
+    with pytest.raises(InvalidInputError, match="sample 3: input qdd_th5 of qdd is inf"):
+        machine.inverse_dynamics(q, qd, bad)
+    with pytest.raises(InvalidInputError, match=r"sample 2: payload_kg = -1\.0"):
+        machine.inverse_dynamics(q, qd, qdd, payload_kg=np.array([1.0, 1.0, -1.0, 1.0, 1.0]))
+    with pytest.raises(InvalidInputError, match="sample 0: friction must be 0 or 1"):
+        machine.inverse_dynamics(q, qd, qdd, friction=np.full(5, 0.5))
+    drive = DriveParameters.from_model(machine.model).with_(lead_m=(0.01, 0.0, 0.01))
+    with pytest.raises(ValueError, match="lead_m must be > 0"):
+        machine.inverse_dynamics(q, qd, qdd, drive=drive)
+
+
+def test_dynamics_command(tmp_path: Path) -> None:
+    out = tmp_path / "dyn.csv"
+    result = CliRunner().invoke(main, ["dynamics", str(CASES), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    with open(out, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    cases = reference_cases()
+    for name in ("M1", "M6", "Q5"):
+        got = np.array([float(r[name]) for r in rows])
+        assert np.allclose(got, cases[name], rtol=1e-9, atol=0)
+    for name in ("Q1", "fP_x", "w1", "band1", "M_column", "case"):
+        assert name in rows[0]
+    # A NaN row fails with its row number, and no output is left behind.
+    lines = CASES.read_text().splitlines()
+    cells = lines[3].split(",")
+    cells[lines[0].split(",").index("qd_s2")] = "nan"
+    lines[3] = ",".join(cells)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(lines) + "\n")
+    failed = CliRunner().invoke(main, ["dynamics", str(bad), "-o", str(tmp_path / "never.csv")])
+    assert failed.exit_code == 1
+    assert "row 3 (line 4): input qd_s2 of qd is nan" in failed.output
+    assert not (tmp_path / "never.csv").exists()
