@@ -133,10 +133,18 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
         return wrench(name, chain.parameter(f"m_{name}", body.mass_kg), inertia)
 
     def axisymmetric(name: str, which: str, axis: int) -> Wrench:
+        # I = I_t 1 + (I_a - I_t) a a^T in world axes: I w' + w x I w with no change of frame.
         body = getattr(spec.actuators, which)
-        diagonal = [chain.parameter(f"I_{which}_transverse", body.inertia_transverse_kg_m2)] * 3
-        diagonal[axis] = chain.parameter(f"I_{which}_axial", body.inertia_axial_kg_m2)
-        return wrench(name, chain.parameter(f"m_{which}", body.mass_kg), sp.diag(*diagonal))
+        transverse = chain.parameter(f"I_{which}_transverse", body.inertia_transverse_kg_m2)
+        excess = chain.parameter(f"I_{which}_excess", body.inertia_axial_kg_m2 - body.inertia_transverse_kg_m2)
+        a = B[name].rotation[:, axis]
+        omega, omegad = motion[name].omega, motion[name].omegad
+        spin = chain.let(f"spin_{name}", a.dot(omega))
+        spin_rate = chain.let(f"spinrate_{name}", a.dot(omegad))
+        moment = transverse * omegad + excess * spin_rate * a + excess * spin * omega.cross(a)
+        mass = chain.parameter(f"m_{which}", body.mass_kg)
+        force = chain.let_matrix(f"F_{name}", mass * (motion[name].a_com - g))
+        return Wrench(force, chain.let_matrix(f"N_{name}", moment), B[name].com)
 
     W = {name: rigid(name) for name in ("column", "yoke", "outrigger", "carrier", "link4", "link5", "link6")}
     W["cylinder1"], W["rod1"] = axisymmetric("cylinder1", "cylinder", 0), axisymmetric("rod1", "rod", 0)
@@ -295,7 +303,8 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
         w, wd = motor_speed[i], motor_accel[i]
         at_rest = sp.Piecewise((1, sp.Eq(w, 0)), (0, True))
         sign_rule = sp.sign(w) + at_rest * sp.sign(wd)
-        smooth_rule = sp.tanh(w / (scale + 1 - smooth))
+        # w / sqrt(w^2 + scale^2): a smooth sign with the stated velocity scale (no libm call).
+        smooth_rule = w / sp.sqrt(w**2 + (scale + 1 - smooth) ** 2)
         friction.append(chain.let(f"Mt{i + 1}", on * Mt0 * (smooth * smooth_rule + (1 - smooth) * sign_rule)))
         both_zero = at_rest * sp.Piecewise((1, sp.Eq(wd, 0)), (0, True))
         band.append(chain.let(f"band{i + 1}", on * Mt0 * (1 - smooth) * both_zero))

@@ -354,7 +354,7 @@ def test_friction_rule(machine: Machine) -> None:
     assert np.array_equal(with_friction.vector("band", MOTORS)[0], np.where(at_rest, Mt0, 0.0))
     smooth = machine.inverse_dynamics(q, qd, qdd, friction=True, friction_speed_scale_rad_s=3.0)
     smooth_difference = smooth.vector("M", MOTORS) - without.vector("M", MOTORS)
-    assert np.allclose(smooth_difference, Mt0 * np.tanh(speed / 3.0), rtol=1e-12, atol=1e-14)
+    assert np.allclose(smooth_difference, Mt0 * speed / np.sqrt(speed**2 + 3.0**2), rtol=1e-12, atol=1e-14)
     assert not smooth.vector("band", MOTORS).any()
 
 

@@ -181,7 +181,7 @@ DYNAMICS_COLUMNS = (
     type=float,
     default=0.0,
     show_default=True,
-    help="rad/s; > 0 replaces the sign rule by Mt0 tanh(w / scale).",
+    help="rad/s; > 0 replaces the sign rule by Mt0 w / sqrt(w^2 + scale^2).",
 )
 def dynamics(
     states: str, output: str, model_path: str | None, code_dir: str | None, form: str, friction_speed_scale: float

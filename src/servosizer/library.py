@@ -81,11 +81,14 @@ class CompiledFunction:
         ]
         return function
 
-    def __call__(self, *inputs: np.ndarray, threads: int | None = None, scalar: bool = False) -> np.ndarray:
+    def __call__(
+        self, *inputs: np.ndarray, threads: int | None = None, scalar: bool = False, out: np.ndarray | None = None
+    ) -> np.ndarray:
         """Evaluate over N samples: each input is (N, k) (or (k,) for one sample); returns (N, m).
 
         Inputs of any memory layout are accepted; column-major (N, k) arrays
-        are read in place. The result is a column-major (N, m) array.
+        are read in place. The result is a column-major (N, m) array, or ``out``
+        (any float64 (N, m) array, reused across calls to save the allocation).
         """
         info = self.info
         if len(inputs) != len(info.inputs):
@@ -108,7 +111,11 @@ class CompiledFunction:
         n = arrays[0].shape[0]
         if any(a.shape[0] != n for a in arrays):
             raise ValueError(f"{info.name}: inputs have different numbers of samples {[a.shape[0] for a in arrays]}")
-        out = np.empty((len(info.outputs), n), dtype=np.float64).T
+        shape = (n, len(info.outputs))
+        if out is None:
+            out = np.empty(shape[::-1], dtype=np.float64).T
+        elif out.shape != shape or out.dtype != np.float64 or not out.flags.writeable or out.strides[0] % 8:
+            raise ValueError(f"{info.name}: out must be a writable float64 array of shape {shape}")
         if n:
             self._run(arrays, out, n, threads, scalar)
         return out[0] if single else out

@@ -250,7 +250,7 @@ class Machine:
 
         ``payload_kg`` (scalar or per sample) sets the payload mass, its inertia scaling with
         it; ``friction`` switches the drives' friction on or off (scalar or per sample);
-        ``friction_speed_scale_rad_s > 0`` replaces the sign rule by tanh(w / scale).
+        ``friction_speed_scale_rad_s > 0`` replaces the sign rule by w / sqrt(w^2 + scale^2).
         """
         drive = drive or DriveParameters.from_model(self.model)
         drive.check()
