@@ -1,4 +1,11 @@
-"""Benchmark: compiled kernels against the same SymPy chain in NumPy and CasADi's map, in one run."""
+"""Benchmark: compiled kernels against the same SymPy chain in NumPy and CasADi's map, in one run.
+
+Every figure is ns per sample, measured in this process on the same inputs: the batched C
+kernel on one and on all cores (column-major inputs read in place, and row-major inputs
+gathered inside the C), CasADi's own C called once per sample from a C loop, the SymPy chain
+lambdified to NumPy, and CasADi's ``Function.map`` of the same SX function. Outputs go to
+preallocated arrays, so page faults of fresh allocations are not timed.
+"""
 
 from __future__ import annotations
 
@@ -17,12 +24,14 @@ from .build import function_specs
 from .numpy_baseline import numpy_function
 from .to_casadi import chain_function
 
-#: CasADi's map copies through DM matrices: timed on fewer samples and reported per sample.
-MAP_SAMPLES = 100_000
+#: CasADi's map goes through DM matrices: it is timed on fewer samples (ops x samples <= this).
+MAP_BUDGET = 3e8
+#: Zen 4 and most AVX2/AVX-512 cores: two 256-bit FMA pipes, 16 double flops per cycle.
+PEAK_FLOPS_PER_CYCLE = 16
 
 
 def workspace_states(machine: Machine, n: int, seed: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Random valid (q, qd, qdd): strokes and wrist angles drawn inside the ranges, bad samples redrawn."""
+    """Random valid (q, qd, qdd): strokes and wrist angles inside the ranges, bad samples redrawn."""
     rng = np.random.default_rng(seed)
     limits = machine.limits
     names = ("s1", "s2", "s3", "theta4", "theta5", "theta6")
@@ -39,8 +48,7 @@ def workspace_states(machine: Machine, n: int, seed: int = 1) -> tuple[np.ndarra
             ok &= (result[name] > limits[name][0]) & (result[name] < limits[name][1])
         ok &= np.isfinite(result.array).all(axis=1) & (result["cond_arm"] < 100)
         q = np.vstack([q, candidate[ok]])
-    q = q[:n]
-    return q, rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))
+    return q[:n], rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))
 
 
 def best_time(call: Callable[[], object], repeats: int) -> float:
@@ -52,50 +60,109 @@ def best_time(call: Callable[[], object], repeats: int) -> float:
     return min(times)
 
 
+def cpu_ghz() -> float:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("cpu MHz"):
+                return float(line.split(":")[1]) / 1000.0
+    except OSError:
+        pass
+    return float("nan")
+
+
+def memory_bandwidth_gb_s() -> float:
+    """Read + write bandwidth of one core copying 1 GB (NumPy's copy)."""
+    a = np.ones(2**27)
+    b = np.empty_like(a)
+    seconds = best_time(lambda: np.copyto(b, a), 3)
+    return 2 * a.nbytes / seconds / 1e9
+
+
+GROUPS = {
+    "direct kinematics": ("direct_kinematics",),
+    "body motion (14 bodies)": ("body_motion",),
+    "motor torques": ("motor_torques",),
+    "torques + full Jacobian": (
+        "motor_torques_jacobian_q",
+        "motor_torques_jacobian_rates",
+        "motor_torques_jacobian_drive",
+    ),
+}
+
+
 def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str | None) -> dict:
     console = Console()
     console.print(f"preparing {samples:,} random workspace states …")
     q, qd, qdd = workspace_states(machine, samples)
-    inputs_f = {"q": (np.asfortranarray(q),), "qd": (np.asfortranarray(qd),), "qdd": (np.asfortranarray(qdd),)}
+    drive, friction = machine.drive_inputs(samples)
+    column = {
+        "q": np.asfortranarray(q),
+        "qd": np.asfortranarray(qd),
+        "qdd": np.asfortranarray(qdd),
+        "drive": np.asfortranarray(drive),
+        "friction": np.asfortranarray(friction),
+        "pose": None,
+    }
     specs = {s.name: s for s in function_specs(machine.model)}
-    figures: dict[str, dict[str, float]] = {}
-    for name, blocks in (("direct_kinematics", ("q",)), ("body_motion", ("q", "qd", "qdd"))):
-        function = machine.function(name)
-        spec = specs[name]
-        args_f = [inputs_f[b][0] for b in blocks]
-        args_c = [np.ascontiguousarray(a) for a in args_f]
-        row: dict[str, float] = {"operations_per_sample": function.info.operations}
-        row["c_1core_ns"] = best_time(lambda f=function, a=args_f: f(*a, threads=1), repeats) / samples * 1e9
-        row["c_2core_ns"] = best_time(lambda f=function, a=args_f: f(*a, threads=2), repeats) / samples * 1e9
-        row["c_1core_rowmajor_in_ns"] = (
-            best_time(lambda f=function, a=args_c: f(*a, threads=1), repeats) / samples * 1e9
-        )
-        row["casadi_c_per_sample_ns"] = (
-            best_time(lambda f=function, a=args_f: f(*a, threads=1, scalar=True), repeats) / samples * 1e9
-        )
-        numpy_eval = numpy_function(spec)
-        row["numpy_ns"] = best_time(lambda f=numpy_eval, a=args_c: f(*a), 1) / samples * 1e9
-        sx = chain_function(name, spec.chain, spec.inputs, [e for _, e in spec.outputs])
-        n_map = min(MAP_SAMPLES, samples)
-        mapped = sx.map(n_map)
-        map_args = [a[:n_map].T for a in args_c]
-        row["casadi_map_ns"] = best_time(lambda m=mapped, a=map_args: np.asarray(m(*a)), 1) / n_map * 1e9
-        row["speedup_vs_numpy"] = row["numpy_ns"] / row["c_1core_ns"]
-        row["speedup_vs_casadi_map"] = row["casadi_map_ns"] / row["c_1core_ns"]
-        row["gflops_1core"] = row["operations_per_sample"] / row["c_1core_ns"]
-        row["output_bytes_per_sample"] = 8 * len(function.info.outputs)
-        row["output_gb_s_1core"] = row["output_bytes_per_sample"] / row["c_1core_ns"]
-        figures[name] = row
+    bandwidth = memory_bandwidth_gb_s()
+    ghz = cpu_ghz()
+    figures: dict[str, dict[str, float | None]] = {}
+    for group, names in GROUPS.items():
+        console.print(f"timing {group} …")
+        row: dict[str, float | None] = {"operations_per_sample": 0.0}
+        totals = {"c_1core_ns": 0.0, "c_2core_ns": 0.0, "c_1core_rowmajor_in_ns": 0.0, "casadi_c_per_sample_ns": 0.0}
+        numpy_ns: float | None = 0.0
+        map_ns = 0.0
+        bytes_per_sample = 0
+        for name in names:
+            function = machine.function(name)
+            spec = specs[name]
+            args = [column[block] for block, _ in function.info.inputs]
+            rows = [np.ascontiguousarray(a) for a in args]
+            out = np.empty((len(function.info.outputs), samples)).T
+            row["operations_per_sample"] += function.info.operations
+            bytes_per_sample += 8 * (sum(function.info.input_sizes) + len(function.info.outputs))
+
+            def timed(threads: int, inputs: list[np.ndarray], scalar: bool = False, f=function, o=out) -> float:
+                return best_time(lambda: f(*inputs, threads=threads, scalar=scalar, out=o), repeats) / samples * 1e9
+
+            totals["c_1core_ns"] += timed(1, args)
+            totals["c_2core_ns"] += timed(2, args)
+            totals["c_1core_rowmajor_in_ns"] += timed(1, rows)
+            totals["casadi_c_per_sample_ns"] += timed(1, args, scalar=True)
+            if spec.jacobian is None and numpy_ns is not None:
+                evaluate = numpy_function(spec)
+                numpy_ns += best_time(lambda e=evaluate, a=rows: e(*a), 1) / samples * 1e9
+            else:
+                numpy_ns = None  # CasADi's derivatives have no SymPy expression to lambdify
+            sx = chain_function(name, spec.chain, spec.inputs, [e for _, e in spec.outputs], spec.jacobian)
+            n_map = int(min(samples, max(1000, MAP_BUDGET / function.info.operations)))
+            mapped = sx.map(n_map)
+            map_args = [a[:n_map].T for a in rows]
+            map_ns += best_time(lambda m=mapped, a=map_args: np.asarray(m(*a)), 1) / n_map * 1e9
+        row.update(totals)
+        row["numpy_ns"] = numpy_ns
+        row["casadi_map_ns"] = map_ns
+        one = totals["c_1core_ns"]
+        row["speedup_vs_numpy"] = numpy_ns / one if numpy_ns else None
+        row["speedup_vs_casadi_map"] = map_ns / one
+        row["gflops_1core"] = row["operations_per_sample"] / one
+        row["share_of_peak_1core"] = row["gflops_1core"] / (PEAK_FLOPS_PER_CYCLE * ghz)
+        row["bytes_per_sample"] = bytes_per_sample
+        row["share_of_bandwidth_2core"] = bytes_per_sample / totals["c_2core_ns"] / bandwidth
+        figures[group] = row
     table = Table(
-        title=f"ns per sample, N = {samples:,} (best of {repeats}); CasADi map on {min(MAP_SAMPLES, samples):,}"
+        title=f"ns per sample, N = {samples:,} (best of {repeats}); {ghz:.2f} GHz, "
+        f"copy bandwidth {bandwidth:.1f} GB/s, peak {PEAK_FLOPS_PER_CYCLE} flop/cycle/core assumed"
     )
     columns = list(next(iter(figures.values())).keys())
     table.add_column("function")
-    for column in columns:
-        table.add_column(column, justify="right")
-    for name, row in figures.items():
-        table.add_row(name, *[f"{row[c]:.3g}" for c in columns])
+    for name in columns:
+        table.add_column(name.replace("_", " "), justify="right")
+    for group, row in figures.items():
+        table.add_row(group, *["n/a" if row[c] is None else f"{row[c]:.3g}" for c in columns])
     console.print(table)
     if json_path:
-        Path(json_path).write_text(json.dumps({"samples": samples, "figures": figures}, indent=2) + "\n")
+        summary = {"samples": samples, "cpu_ghz": ghz, "copy_bandwidth_gb_s": bandwidth, "figures": figures}
+        Path(json_path).write_text(json.dumps(summary, indent=2) + "\n")
     return figures

@@ -226,8 +226,11 @@ def dynamics(
 @code_dir_option
 @click.option("--rate-hz", default=1000.0, show_default=True, help="Sample rate of the motion.")
 def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
-    """The reference task: each actuator's stroke, peak speed and acceleration, and its motor's speed."""
-    from .drives import motor_rates
+    """The reference task: each actuator's stroke, speed and acceleration, and its motor's speed and torque.
+
+    Torques are the exact inverse dynamics with the model's payload and friction (the sign
+    rule); RMS is over the move.
+    """
     from .trajectory import reference_task
 
     machine = _load_machine(model_path, code_dir)
@@ -240,8 +243,10 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
                     f"[bold red]warning[/]: {name} profile leaves a range at t = {motion.t[violation.sample]:.3f} s: "
                     f"{violation}"
                 )
-            motor_speed = motor_rates(machine.model, motion.qd)
-            motor_accel = motor_rates(machine.model, motion.qdd)
+            dynamics = machine.inverse_dynamics(motion.q, motion.qd, motion.qdd, check_ranges=False)
+            motor_speed = dynamics.vector("w", tuple("123456"))
+            motor_accel = dynamics.vector("wd", tuple("123456"))
+            torque = dynamics.vector("M", tuple("123456"))
             profile = move.profile
             table = RichTable(
                 title=f"reference task, {name} profile: {move.length_m:.3f} m in {profile.duration:.3f} s, "
@@ -258,6 +263,8 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
                 "peak |accel|",
                 "motor peak |speed| rad/s",
                 "motor peak |accel| rad/s²",
+                "motor peak |torque| N·m",
+                "motor RMS torque N·m",
             ):
                 table.add_column(column, justify="right")
             for k, q_name in enumerate(Q_NAMES):
@@ -273,6 +280,8 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
                     f"{np.abs(motion.qdd[:, k]).max():.4f}",
                     f"{np.abs(motor_speed[:, k]).max():.1f}",
                     f"{np.abs(motor_accel[:, k]).max():.0f}",
+                    f"{np.abs(torque[:, k]).max():.3f}",
+                    f"{np.sqrt(np.mean(torque[:, k] ** 2)):.3f}",
                 )
             console.print(table)
     except KinematicsError as error:
