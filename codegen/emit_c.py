@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections import Counter, defaultdict
 from dataclasses import dataclass
 
 import casadi as ca
@@ -124,17 +125,56 @@ def count_operations(function: ca.Function) -> int:
     return sum(1 for k in range(function.n_instructions()) if function.instruction_id(k) not in skip)
 
 
-def kernel_body(function: ca.Function) -> tuple[list[str], int]:
-    """Straight-line C for one sample; inputs ``x<b>[j*ldx<b>+i]``, output ``y[k*ldy+i]``."""
+def _shared_divisors(function: ca.Function) -> Counter:
+    """How many divisions use each value as divisor; a value is (work slot, write count)."""
+    version: dict[int, int] = defaultdict(int)
+    uses: Counter = Counter()
+    for k in range(function.n_instructions()):
+        op = function.instruction_id(k)
+        if op == ca.OP_DIV:
+            divisor = function.instruction_input(k)[1]
+            uses[(divisor, version[divisor])] += 1
+        if op != ca.OP_OUTPUT:
+            version[function.instruction_output(k)[0]] += 1
+    return uses
+
+
+#: Library calls on an input alone are hoisted out of the main loop into loops of their own.
+_HOISTABLE = {ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_EXP: "exp", ca.OP_LOG: "log"}
+
+
+def kernel_body(function: ca.Function) -> tuple[list[str], int, list[tuple[str, int, int]]]:
+    """Straight-line C for one sample; inputs ``x<b>[j*ldx<b>+i]``, output ``y[k*ldy+i]``.
+
+    Divisions by a value that divides more than once become one reciprocal and
+    multiplications (a division costs several multiplications' time): the result may
+    differ from CasADi's scalar code by an ulp. A library call whose argument is an input
+    (sin and cos of the wrist angles) is read from ``h<k>[j]``, filled by a loop of its own
+    (the returned hoisted calls): inside the long loop a vector call spills every register.
+    """
     lines: list[str] = []
     n_work = function.sz_w()
+    uses = _shared_divisors(function)
+    version: dict[int, int] = defaultdict(int)
+    reciprocal: dict[tuple[int, int], str] = {}
+    holds_input: dict[int, tuple[int, int]] = {}
+    hoisted: list[tuple[str, int, int]] = []
     for k in range(function.n_instructions()):
         op = function.instruction_id(k)
         args = function.instruction_input(k)
         res = function.instruction_output(k)
+        written = res[0] if op != ca.OP_OUTPUT else None
         if op == ca.OP_INPUT:
             block, element = args
             lines.append(f"w{res[0]}=x{block}[{element}*ldx{block}+i];")
+            holds_input[res[0]] = (block, element)
+            version[res[0]] += 1
+            continue
+        if op in _HOISTABLE and args[0] in holds_input:
+            call = (_HOISTABLE[op], *holds_input[args[0]])
+            if call not in hoisted:
+                hoisted.append(call)
+            lines.append(f"w{res[0]}=h{hoisted.index(call)}[j];")
         elif op == ca.OP_OUTPUT:
             block, element = res
             if block != 0:
@@ -142,13 +182,22 @@ def kernel_body(function: ca.Function) -> tuple[list[str], int]:
             lines.append(f"y[{element}*ldy+i]=w{args[0]};")
         elif op == ca.OP_CONST:
             lines.append(f"w{res[0]}={c_double(function.instruction_constant(k))};")
+        elif op == ca.OP_DIV and uses[(args[1], version[args[1]])] > 1:
+            key = (args[1], version[args[1]])
+            if key not in reciprocal:
+                reciprocal[key] = f"r{len(reciprocal)}"
+                lines.append(f"const double {reciprocal[key]}=1./w{args[1]};")
+            lines.append(f"w{res[0]}=(w{args[0]}*{reciprocal[key]});")
         elif op in _BINARY:
             lines.append(f"w{res[0]}=" + _BINARY[op].format(a=f"w{args[0]}", b=f"w{args[1]}") + ";")
         elif op in _UNARY:
             lines.append(f"w{res[0]}=" + _UNARY[op].format(a=f"w{args[0]}") + ";")
         else:
             raise NotImplementedError(f"CasADi operation {op} in {function.name()} has no C translation")
-    return lines, n_work
+        if written is not None:
+            version[written] += 1
+            holds_input.pop(written, None)
+    return lines, n_work, hoisted
 
 
 #: Kernels above this many operations get two clones instead of three: gcc's register
@@ -195,20 +244,31 @@ def _prelude(clones: str) -> str:
 
 def _kernel(function: ca.Function) -> str:
     name = function.name()
-    lines, n_work = kernel_body(function)
+    lines, n_work, hoisted = kernel_body(function)
     n_in = function.n_in()
     params = ", ".join(
         [f"const double* restrict x{b}, long ldx{b}" for b in range(n_in)] + ["double* restrict y, long ldy, long n"]
     )
     decl = ", ".join(f"w{k}" for k in range(n_work))
-    body = "\n      ".join(lines)
+    body = "\n        ".join(lines)
+    pre = []
+    for h, (call, block, element) in enumerate(hoisted):
+        argument = f"x{block}[{element}*ldx{block}+i0+j]" + ("+0.0" if call == "cos" else "")
+        pre.append(f"    double h{h}[SS_BLOCK];")
+        pre.append(f"    #pragma omp simd\n    for (long j = 0; j < m; ++j) h{h}[j] = {call}({argument});")
+    hoisted_loops = "\n".join(pre)
     return f"""
 /* {name}: {count_operations(function)} operations per sample. */
 SS_CLONES static void k_{name}({params}) {{
-  #pragma omp simd
-  for (long i = 0; i < n; ++i) {{
-      double {decl};
-      {body}
+  for (long i0 = 0; i0 < n; i0 += SS_BLOCK) {{
+    const long m = (n - i0 < SS_BLOCK) ? n - i0 : SS_BLOCK;
+{hoisted_loops}
+    #pragma omp simd
+    for (long j = 0; j < m; ++j) {{
+        const long i = i0 + j;
+        double {decl};
+        {body}
+    }}
   }}
 }}
 """
