@@ -36,25 +36,13 @@ from dataclasses import dataclass
 import sympy as sp
 
 from servosizer.model import Model
+from servosizer.names import DRIVE_PARAMETER_NAMES, FRICTION_PARAMETER_NAMES
 
 from .chain import Chain
 from .kinematics import DirectKinematics, derive_direct, derive_motion
 
-#: Runtime drive parameters, in the order of the generated functions' "drive" input block.
-DRIVE_PARAMETERS = (
-    "payload_kg",
-    "payload_Ixx_per_kg",
-    "payload_Iyy_per_kg",
-    "payload_Izz_per_kg",
-    "lead1_m",
-    "lead2_m",
-    "lead3_m",
-    *(f"K{i}{j}" for i in range(1, 4) for j in range(1, 4)),
-    *(f"J{i}_kg_m2" for i in range(1, 7)),
-    *(f"Mt0_{i}_nm" for i in range(1, 7)),
-)
-#: The friction switches, a separate input block (no Jacobian is taken with respect to them).
-FRICTION_PARAMETERS = ("friction_on", "friction_speed_scale_rad_s")
+DRIVE_PARAMETERS = DRIVE_PARAMETER_NAMES
+FRICTION_PARAMETERS = FRICTION_PARAMETER_NAMES
 
 
 def _cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:

@@ -7,14 +7,11 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from servosizer.model import Model
+from servosizer.names import BODY_NAMES, JOINT_NAMES, PASSIVE_NAMES, Q_NAMES
 
 from .chain import Chain
 from .dynamics import Dynamics, derive_dynamics
 from .kinematics import (
-    BODY_NAMES,
-    JOINT_NAMES,
-    PASSIVE_NAMES,
-    Q_NAMES,
     derive_direct,
     derive_inverse,
     derive_joint_to_actuator,

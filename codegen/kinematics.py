@@ -25,28 +25,10 @@ import numpy as np
 import sympy as sp
 
 from servosizer.model import Model, ModelError
+from servosizer.names import BODY_NAMES, JOINT_NAMES, Q_NAMES
 
 from .chain import Chain, rot_x, rot_y, rot_z
 
-Q_NAMES = ("s1", "s2", "s3", "th4", "th5", "th6")
-JOINT_NAMES = ("theta1", "beta", "alpha", "th4", "th5", "th6")
-PASSIVE_NAMES = ("theta1", "beta", "alpha", "psi", "phi1", "phi2", "phi3")
-BODY_NAMES = (
-    "column",
-    "yoke",
-    "outrigger",
-    "carrier",
-    "cylinder1",
-    "rod1",
-    "cylinder2",
-    "rod2",
-    "cylinder3",
-    "rod3",
-    "link4",
-    "link5",
-    "link6",
-    "payload",
-)
 Z = sp.Matrix([0, 0, 1])
 
 

@@ -7,20 +7,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .model import Model
-
-#: Order of the generated functions' "drive" input block (codegen.dynamics.DRIVE_PARAMETERS).
-DRIVE_PARAMETER_NAMES = (
-    "payload_kg",
-    "payload_Ixx_per_kg",
-    "payload_Iyy_per_kg",
-    "payload_Izz_per_kg",
-    "lead1_m",
-    "lead2_m",
-    "lead3_m",
-    *(f"K{i}{j}" for i in range(1, 4) for j in range(1, 4)),
-    *(f"J{i}_kg_m2" for i in range(1, 7)),
-    *(f"Mt0_{i}_nm" for i in range(1, 7)),
-)
+from .names import DRIVE_PARAMETER_NAMES
 
 
 @dataclass(frozen=True)

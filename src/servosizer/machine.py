@@ -20,26 +20,9 @@ from . import checks
 from .drives import DriveParameters
 from .library import CompiledFunction, ModelLibrary, load_library
 from .model import Model, load_model
+from .names import BODY_NAMES, JOINT_NAMES, POSE_NAMES, Q_NAMES
 
-Q_NAMES = ("s1", "s2", "s3", "th4", "th5", "th6")
-JOINT_NAMES = ("theta1", "beta", "alpha", "th4", "th5", "th6")
-POSE_NAMES = ("tcp_x", "tcp_y", "tcp_z", "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33")
-BODY_NAMES = (
-    "column",
-    "yoke",
-    "outrigger",
-    "carrier",
-    "cylinder1",
-    "rod1",
-    "cylinder2",
-    "rod2",
-    "cylinder3",
-    "rod3",
-    "link4",
-    "link5",
-    "link6",
-    "payload",
-)
+__all__ = ["BODY_NAMES", "JOINT_NAMES", "POSE_NAMES", "Q_NAMES", "Machine", "Result"]
 
 
 class Result(Mapping[str, np.ndarray]):
@@ -166,13 +149,20 @@ class Machine:
         self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, check: bool = True, threads: int | None = None
     ) -> Result:
         """Every body's angular velocity and acceleration, origin and centre-of-mass velocity and acceleration."""
+        q, qd, qdd = self._checked_state(q, qd, qdd, check, threads, check_ranges=True)
+        function = self.function("body_motion")
+        return Result(function(q, qd, qdd, threads=threads), function.info.outputs)
+
+    def _checked_state(
+        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, check: bool, threads: int | None, check_ranges: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(q, qd, qdd) as (N, 6) arrays, checked for NaN and, through the kinematics, for reach."""
         q, qd, qdd = (_as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
         if check:
             checks.check_finite("qd", qd, tuple(f"qd_{n}" for n in Q_NAMES))
             checks.check_finite("qdd", qdd, tuple(f"qdd_{n}" for n in Q_NAMES))
-            self.direct_kinematics(q, threads=threads)
-        function = self.function("body_motion")
-        return Result(function(q, qd, qdd, threads=threads), function.info.outputs)
+            self.direct_kinematics(q, threads=threads, check_ranges=check_ranges)
+        return q, qd, qdd
 
     # -- inverse kinematics --------------------------------------------------------
     def inverse_kinematics(
@@ -352,11 +342,7 @@ class Machine:
         check_ranges: bool = True,
         threads: int | None = None,
     ) -> Result:
-        q, qd, qdd = (_as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
-        if check:
-            checks.check_finite("qd", qd, tuple(f"qd_{n}" for n in Q_NAMES))
-            checks.check_finite("qdd", qdd, tuple(f"qdd_{n}" for n in Q_NAMES))
-            self.direct_kinematics(q, threads=threads, check_ranges=check_ranges)
+        q, qd, qdd = self._checked_state(q, qd, qdd, check, threads, check_ranges)
         drive_block, friction_block = self.drive_inputs(
             q.shape[0], drive, payload_kg, friction, friction_speed_scale_rad_s
         )
