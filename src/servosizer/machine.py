@@ -34,10 +34,7 @@ class Result(Mapping[str, np.ndarray]):
         self._index = {name: k for k, name in enumerate(names)}
 
     def __getitem__(self, name: str) -> np.ndarray:
-        try:
-            return self.array[..., self._index[name]]
-        except ValueError:
-            raise KeyError(name) from None
+        return self.array[..., self._index[name]]
 
     def __iter__(self) -> Iterator[str]:
         return iter(self.names)
