@@ -38,8 +38,8 @@ import sympy as sp
 from servosizer.model import Model
 from servosizer.names import DRIVE_PARAMETER_NAMES, FRICTION_PARAMETER_NAMES
 
-from .chain import Chain
-from .kinematics import DirectKinematics, derive_direct, derive_motion
+from .chain import Chain, rot_x, rot_y, rot_z
+from .kinematics import DirectKinematics, Motion, derive_direct, derive_motion
 
 DRIVE_PARAMETERS = DRIVE_PARAMETER_NAMES
 FRICTION_PARAMETERS = FRICTION_PARAMETER_NAMES
@@ -54,6 +54,45 @@ def _inverse3(chain: Chain, name: str, m: sp.Matrix) -> sp.Matrix:
     adj = chain.let_matrix(f"{name}_adj", m.adjugate())
     det = chain.let(f"{name}_det", (m.row(0) * adj.col(0))[0])
     return adj / det
+
+
+#: The rigid bodies' chain in body axes: (parent, joint, elementary rotation, axis index, sign).
+_BODY_FRAME_TREE = {
+    "column": (None, "theta1", rot_z, 2, 1),
+    "yoke": ("column", "beta", rot_z, 2, 1),
+    "outrigger": ("yoke", "alpha", lambda c, s: rot_y(c, -s), 1, -1),
+    "carrier": ("column", "psi", rot_y, 1, 1),
+    "link4": ("outrigger", "th4", rot_x, 0, 1),
+    "link5": ("link4", "th5", rot_y, 1, 1),
+    "link6": ("link5", "th6", rot_x, 0, 1),
+    "payload": ("link6", None, None, 0, 0),
+}
+
+
+def _body_frame_rates(dk: DirectKinematics, motion: Motion) -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
+    """Angular velocity and acceleration of the rigid bodies in their own axes, joint by joint.
+
+    w_child = R_rel^T w_parent + rate e and w_dot_child = R_rel^T w_dot_parent + acc e +
+    (R_rel^T w_parent) x (rate e): an elementary rotation per joint instead of a full R^T w.
+    """
+    chain = dk.chain
+    out: dict[str, tuple[sp.Matrix, sp.Matrix]] = {}
+    zero = sp.zeros(3, 1)
+    for name, (parent, joint, rotation, axis, sign) in _BODY_FRAME_TREE.items():
+        w_p, wd_p = out[parent] if parent else (zero, zero)
+        if joint is None:
+            out[name] = (w_p, wd_p)
+            continue
+        c, s = dk.cos_sin[joint]
+        turn = rotation(c, s).T
+        e = sp.zeros(3, 1)
+        e[axis] = sign
+        carried = chain.let_matrix(f"wbp_{name}", turn * w_p)
+        rate, acc = motion.rates[joint], motion.accelerations[joint]
+        w = chain.let_matrix(f"wb_{name}", carried + rate * e)
+        wd = chain.let_matrix(f"wdb_{name}", turn * wd_p + acc * e + _cross(carried, rate * e))
+        out[name] = (w, wd)
+    return out
 
 
 @dataclass
@@ -94,18 +133,18 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
     B = dk.bodies
 
     # -- eqs. (1)-(3): inertia wrenches, gravity entering as an acceleration --------------
-    motion = derive_motion(dk).bodies
+    kinematic_motion = derive_motion(dk)
+    motion = kinematic_motion.bodies
+
+    body_rates = _body_frame_rates(dk, kinematic_motion)
 
     def wrench(name: str, mass: sp.Expr, inertia_local: sp.Matrix) -> Wrench:
         body = B[name]
-        R = body.rotation
-        omega, omegad = motion[name].omega, motion[name].omegad
         force = chain.let_matrix(f"F_{name}", mass * (motion[name].a_com - g))
-        # I omega_dot + omega x I omega, evaluated in body axes: R (I (R^T w)).
-        w_b = chain.let_matrix(f"wb_{name}", R.T * omega)
-        wd_b = chain.let_matrix(f"wdb_{name}", R.T * omegad)
+        # I omega_dot + omega x I omega in body axes, then turned to world axes: R N_b.
+        w_b, wd_b = body_rates[name]
         moment_b = inertia_local * wd_b + _cross(w_b, inertia_local * w_b)
-        moment = chain.let_matrix(f"N_{name}", R * moment_b)
+        moment = chain.let_matrix(f"N_{name}", body.rotation * moment_b)
         return Wrench(force, moment, body.com)
 
     def rigid(name: str) -> Wrench:

@@ -200,25 +200,26 @@ def kernel_body(function: ca.Function) -> tuple[list[str], int, list[tuple[str, 
     return lines, n_work, hoisted
 
 
-#: Kernels above this many operations get two clones instead of three: gcc's register
-#: allocation time grows faster than linearly with a kernel's length.
+#: Kernels above this many operations (the Jacobians) are compiled once, for AVX-512
+#: (x86-64-v4), instead of as three clones: gcc's register allocation time grows faster than
+#: linearly with a kernel's length, and gcc 12 vectorises their selects only with AVX-512
+#: masks. Without AVX-512 their entry point falls back to CasADi's scalar code.
 LARGE_KERNEL = 6000
 CLONES = '"arch=x86-64-v4", "arch=x86-64-v3", "default"'
-CLONES_LARGE = '"arch=x86-64-v4", "default"'
 
 
 def batch_source(function: ca.Function, header: str) -> str:
     """One function's batched kernel and its two strided entry points (a translation unit)."""
-    clones = CLONES_LARGE if count_operations(function) > LARGE_KERNEL else CLONES
-    out = [header, _prelude(clones)]
+    large = count_operations(function) > LARGE_KERNEL
+    out = [header, _prelude(large)]
     for name in SIMD_UNARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double);")
     for name in SIMD_BINARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double, double);")
     out.append(_kernel(function))
-    out.append(_entry(function, scalar=False))
     out.append(_scalar_declaration(function))
     out.append(_entry(function, scalar=True))
+    out.append(_entry(function, scalar=False, fallback=large))
     return "\n".join(out) + "\n"
 
 
@@ -227,16 +228,23 @@ def manifest_source(manifest_json: str, header: str) -> str:
     return header + _manifest_c(manifest_json)
 
 
-def _prelude(clones: str) -> str:
+def _prelude(large: bool) -> str:
+    if large:
+        target = """#define SS_CLONES __attribute__((target("arch=x86-64-v4")))
+#define SS_HAS_TARGET() __builtin_cpu_supports("x86-64-v4")"""
+    else:
+        target = f"""#define SS_CLONES __attribute__((target_clones({CLONES})))
+#define SS_HAS_TARGET() 1"""
     return f"""#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define SS_BLOCK {BLOCK}
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(SS_NO_CLONES)
-#define SS_CLONES __attribute__((target_clones({clones})))
+{target}
 #else
 #define SS_CLONES
+#define SS_HAS_TARGET() 1
 #endif
 #define SS_EXPORT __attribute__((visibility("default")))
 """
@@ -274,7 +282,7 @@ SS_CLONES static void k_{name}({params}) {{
 """
 
 
-def _entry(function: ca.Function, scalar: bool) -> str:
+def _entry(function: ca.Function, scalar: bool, fallback: bool = False) -> str:
     name = function.name()
     n_in = function.n_in()
     sizes = [function.numel_in(b) for b in range(n_in)]
@@ -312,10 +320,17 @@ def _entry(function: ca.Function, scalar: bool) -> str:
         call_block = f"      k_{name}({args});"
         locals_ = ""
         suffix = ""
+    dispatch = ""
+    if fallback:
+        dispatch = (
+            "  if (!SS_HAS_TARGET())\n"
+            f"    return ss_{name}_scalar(in, in_sample_stride, in_elem_stride, out, out_sample_stride, "
+            "out_elem_stride, n);\n"
+        )
     return f"""
 SS_EXPORT int ss_{name}{suffix}(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
     double* out, long out_sample_stride, long out_elem_stride, long n) {{
-{locals_}
+{dispatch}{locals_}
   int gather_out = out_sample_stride != 1;
   int gather_in = 0;
   for (int b = 0; b < {n_in}; ++b) gather_in |= in_sample_stride[b] != 1;

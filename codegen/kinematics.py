@@ -375,6 +375,9 @@ def derive_direct(model: Model) -> DirectKinematics:
         "phi1": (c_phi1, s_phi1),
         "phi2": (c_phi2, s_phi2),
         "phi3": (c_phi3, s_phi3),
+        "th4": (c4, s4),
+        "th5": (c5, s5),
+        "th6": (c6, s6),
     }
     diagnostics = {
         "cond_arm": cond_arm,

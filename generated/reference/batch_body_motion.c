@@ -11,8 +11,10 @@
 #define SS_BLOCK 64
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(SS_NO_CLONES)
 #define SS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define SS_HAS_TARGET() 1
 #else
 #define SS_CLONES
+#define SS_HAS_TARGET() 1
 #endif
 #define SS_EXPORT __attribute__((visibility("default")))
 
@@ -1503,59 +1505,6 @@ SS_CLONES static void k_body_motion(const double* restrict x0, long ldx0, const 
   }
 }
 
-
-SS_EXPORT int ss_body_motion(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
-    double* out, long out_sample_stride, long out_elem_stride, long n) {
-
-  int gather_out = out_sample_stride != 1;
-  int gather_in = 0;
-  for (int b = 0; b < 3; ++b) gather_in |= in_sample_stride[b] != 1;
-  double* buffer = 0;
-  if (gather_in || gather_out) {
-    buffer = (double*)malloc(sizeof(double) * SS_BLOCK * (18 + 266));
-    if (!buffer) return 1;
-  }
-  for (long start = 0; start < n; start += (gather_in || gather_out) ? SS_BLOCK : n) {
-    long m = (gather_in || gather_out) ? ((n - start < SS_BLOCK) ? n - start : SS_BLOCK) : n;
-    const double* xb[3];
-    long ldx[3];
-    double* yb;
-    long ldy;
-    static const long offset[3] = {0, 6, 12};
-    static const long size[3] = {6, 6, 6};
-    for (int b = 0; b < 3; ++b) {
-      const double* src = in[b] + start * in_sample_stride[b];
-      if (in_sample_stride[b] == 1) {
-        xb[b] = src;
-        ldx[b] = in_elem_stride[b];
-      } else {
-        double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
-        xb[b] = dst;
-        ldx[b] = SS_BLOCK;
-      }
-    }
-    if (gather_out) {
-      yb = buffer + 18 * SS_BLOCK;
-      ldy = SS_BLOCK;
-    } else {
-      yb = out + start;
-      ldy = out_elem_stride;
-    }
-    {
-      k_body_motion(xb[0], ldx[0], xb[1], ldx[1], xb[2], ldx[2], yb, ldy, m);
-    }
-    if (gather_out) {
-      double* dst = out + start * out_sample_stride;
-      for (long i = 0; i < m; ++i)
-        for (long j = 0; j < 266; ++j) dst[i * out_sample_stride + j * out_elem_stride] = yb[j * SS_BLOCK + i];
-    }
-  }
-  free(buffer);
-  return 0;
-}
-
 int body_motion(const double** arg, double** res, long long* iw, double* w, int mem);
 
 SS_EXPORT int ss_body_motion_scalar(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
@@ -1612,6 +1561,59 @@ SS_EXPORT int ss_body_motion_scalar(const double* const* in, const long* in_samp
         body_motion(arg, res, iw, w, 0);
         for (long j = 0; j < 266; ++j) yb[j*ldy+i] = res0[j];
       }
+    }
+    if (gather_out) {
+      double* dst = out + start * out_sample_stride;
+      for (long i = 0; i < m; ++i)
+        for (long j = 0; j < 266; ++j) dst[i * out_sample_stride + j * out_elem_stride] = yb[j * SS_BLOCK + i];
+    }
+  }
+  free(buffer);
+  return 0;
+}
+
+
+SS_EXPORT int ss_body_motion(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
+    double* out, long out_sample_stride, long out_elem_stride, long n) {
+
+  int gather_out = out_sample_stride != 1;
+  int gather_in = 0;
+  for (int b = 0; b < 3; ++b) gather_in |= in_sample_stride[b] != 1;
+  double* buffer = 0;
+  if (gather_in || gather_out) {
+    buffer = (double*)malloc(sizeof(double) * SS_BLOCK * (18 + 266));
+    if (!buffer) return 1;
+  }
+  for (long start = 0; start < n; start += (gather_in || gather_out) ? SS_BLOCK : n) {
+    long m = (gather_in || gather_out) ? ((n - start < SS_BLOCK) ? n - start : SS_BLOCK) : n;
+    const double* xb[3];
+    long ldx[3];
+    double* yb;
+    long ldy;
+    static const long offset[3] = {0, 6, 12};
+    static const long size[3] = {6, 6, 6};
+    for (int b = 0; b < 3; ++b) {
+      const double* src = in[b] + start * in_sample_stride[b];
+      if (in_sample_stride[b] == 1) {
+        xb[b] = src;
+        ldx[b] = in_elem_stride[b];
+      } else {
+        double* dst = buffer + offset[b] * SS_BLOCK;
+        for (long j = 0; j < size[b]; ++j)
+          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        xb[b] = dst;
+        ldx[b] = SS_BLOCK;
+      }
+    }
+    if (gather_out) {
+      yb = buffer + 18 * SS_BLOCK;
+      ldy = SS_BLOCK;
+    } else {
+      yb = out + start;
+      ldy = out_elem_stride;
+    }
+    {
+      k_body_motion(xb[0], ldx[0], xb[1], ldx[1], xb[2], ldx[2], yb, ldy, m);
     }
     if (gather_out) {
       double* dst = out + start * out_sample_stride;
