@@ -101,10 +101,6 @@ class Chain:
             return rate
         raise KeyError(f"input {symbol} has no time derivative")
 
-    def dt_let(self, name: str, expr: sp.Matrix) -> sp.Matrix:
-        """Time derivative of a vector, assigned to named intermediates."""
-        return self.let_matrix(name, self.dt(expr))
-
     # -- inspection ----------------------------------------------------------
     def needed(self, outputs: Iterable[sp.Expr]) -> list[tuple[sp.Symbol, sp.Expr]]:
         """The assignments that the outputs depend on, in program order."""

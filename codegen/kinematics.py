@@ -95,10 +95,6 @@ def solve_cos_sin(
     return c, s, disc
 
 
-def cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
-    return u.cross(v)
-
-
 @dataclass
 class Body:
     """A body's frame in world axes: rotation, origin, centre of mass, angular velocity."""

@@ -84,8 +84,3 @@ class DriveParameters:
         out[..., :3] = qd[..., :3] / self.screw_ratio_m_rad
         out[..., 3:] = np.linalg.solve(np.asarray(self.wrist_reduction), qd[..., 3:].T).T
         return out
-
-
-def motor_rates(model: Model, qd: np.ndarray) -> np.ndarray:
-    """Motor speeds (rad/s), or accelerations from qdd, with the model's own drives."""
-    return DriveParameters.from_model(model).motor_rates(qd)

@@ -64,7 +64,6 @@ class CompiledFunction:
         self.info = info
         self._batch = self._bind(library, f"ss_{info.name}")
         self._scalar = self._bind(library, f"ss_{info.name}_scalar")
-        self.index = {name: k for k, name in enumerate(info.outputs)}
 
     @staticmethod
     def _bind(library: ctypes.CDLL, symbol: str) -> ctypes._CFuncPtr:
@@ -152,9 +151,6 @@ class CompiledFunction:
                 status = list(pool.map(run, edges[:-1], edges[1:]))
         if any(status):
             raise MemoryError(f"{self.info.name}: the C kernel could not allocate its block buffer")
-
-    def column(self, result: np.ndarray, name: str) -> np.ndarray:
-        return result[..., self.index[name]]
 
 
 class ModelLibrary:

@@ -94,10 +94,6 @@ class ActuatorMotion:
     qd: np.ndarray
     qdd: np.ndarray
 
-    def column(self, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        k = Q_NAMES.index(name)
-        return self.q[:, k], self.qd[:, k], self.qdd[:, k]
-
 
 @dataclass(frozen=True)
 class LinearMove:
