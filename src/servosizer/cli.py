@@ -248,42 +248,35 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
             motor_accel = dynamics.vector("wd", tuple("123456"))
             torque = dynamics.vector("M", tuple("123456"))
             profile = move.profile
-            table = RichTable(
-                title=f"reference task, {name} profile: {move.length_m:.3f} m in {profile.duration:.3f} s, "
-                f"peak {profile.peak_speed:.3f} m/s at {move.acceleration_m_s2} m/s²",
-                title_justify="left",
+            console.print(
+                f"[bold]reference task, {name} profile[/]: {move.length_m:.3f} m in {profile.duration:.3f} s, "
+                f"peak {profile.peak_speed:.3f} m/s at {move.acceleration_m_s2} m/s²"
             )
-            for column in (
-                "actuator",
-                "unit",
-                "min",
-                "max",
-                "stroke",
-                "peak |speed|",
-                "peak |accel|",
-                "motor peak |speed| rad/s",
-                "motor peak |accel| rad/s²",
-                "motor peak |torque| N·m",
-                "motor RMS torque N·m",
-            ):
-                table.add_column(column, justify="right")
+            actuators = RichTable(title="actuators (m, m/s, m/s² or rad, rad/s, rad/s²)", title_justify="left")
+            for column in ("axis", "min", "max", "stroke", "peak |speed|", "peak |accel|"):
+                actuators.add_column(column, justify="right")
+            motors = RichTable(title="motors", title_justify="left")
+            for column in ("motor", "peak |w| rad/s", "peak |w'| rad/s²", "peak |M| N·m", "RMS M N·m"):
+                motors.add_column(column, justify="right")
             for k, q_name in enumerate(Q_NAMES):
-                unit = "m" if k < 3 else "rad"
                 q = motion.q[:, k]
-                table.add_row(
+                actuators.add_row(
                     q_name,
-                    unit,
                     f"{q.min():.4f}",
                     f"{q.max():.4f}",
                     f"{q.max() - q.min():.4f}",
                     f"{np.abs(motion.qd[:, k]).max():.4f}",
                     f"{np.abs(motion.qdd[:, k]).max():.4f}",
+                )
+                motors.add_row(
+                    f"M{k + 1}",
                     f"{np.abs(motor_speed[:, k]).max():.1f}",
                     f"{np.abs(motor_accel[:, k]).max():.0f}",
                     f"{np.abs(torque[:, k]).max():.3f}",
                     f"{np.sqrt(np.mean(torque[:, k] ** 2)):.3f}",
                 )
-            console.print(table)
+            console.print(actuators)
+            console.print(motors)
     except KinematicsError as error:
         fail(str(error))
 
