@@ -31,24 +31,9 @@ PEAK_FLOPS_PER_CYCLE = 16
 
 
 def workspace_states(machine: Machine, n: int, seed: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Random valid (q, qd, qdd): strokes and wrist angles inside the ranges, bad samples redrawn."""
+    """Random valid (q, qd, qdd)."""
     rng = np.random.default_rng(seed)
-    limits = machine.limits
-    names = ("s1", "s2", "s3", "theta4", "theta5", "theta6")
-    lo = np.array([limits[k][0] for k in names])
-    hi = np.array([limits[k][1] for k in names])
-    centre, half = (lo + hi) / 2, (hi - lo) / 2
-    q = np.empty((0, 6))
-    while q.shape[0] < n:
-        candidate = centre + 0.6 * half * rng.uniform(-1, 1, (2 * n, 6))
-        candidate[:, 4] = np.where(np.abs(candidate[:, 4]) < 0.3, 0.3, candidate[:, 4])
-        result = machine.direct_kinematics(candidate, check=False)
-        ok = np.ones(candidate.shape[0], dtype=bool)
-        for name in ("theta1", "beta", "alpha"):
-            ok &= (result[name] > limits[name][0]) & (result[name] < limits[name][1])
-        ok &= np.isfinite(result.array).all(axis=1) & (result["cond_arm"] < 100)
-        q = np.vstack([q, candidate[ok]])
-    return q[:n], rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))
+    return machine.random_states(n, seed, condition_max=100.0), rng.uniform(-1, 1, (n, 6)), rng.uniform(-5, 5, (n, 6))
 
 
 def best_time(call: Callable[[], object], repeats: int) -> float:
@@ -101,7 +86,6 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
         "qdd": np.asfortranarray(qdd),
         "drive": np.asfortranarray(drive),
         "friction": np.asfortranarray(friction),
-        "pose": None,
     }
     specs = {s.name: s for s in function_specs(machine.model)}
     bandwidth = memory_bandwidth_gb_s()

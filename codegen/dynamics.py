@@ -41,9 +41,6 @@ from servosizer.names import DRIVE_PARAMETER_NAMES, FRICTION_PARAMETER_NAMES
 from .chain import Chain, rot_x, rot_y, rot_z
 from .kinematics import DirectKinematics, Motion, derive_direct, derive_motion
 
-DRIVE_PARAMETERS = DRIVE_PARAMETER_NAMES
-FRICTION_PARAMETERS = FRICTION_PARAMETER_NAMES
-
 
 def _cross(u: sp.Matrix, v: sp.Matrix) -> sp.Matrix:
     return u.cross(v)
@@ -125,9 +122,9 @@ def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
     dk = derive_direct(model)
     chain = dk.chain
     spec = model.spec
-    drive = chain.inputs_vector(DRIVE_PARAMETERS)
-    switches = chain.inputs_vector(FRICTION_PARAMETERS)
-    p = dict(zip(DRIVE_PARAMETERS + FRICTION_PARAMETERS, [*drive, *switches], strict=True))
+    drive = chain.inputs_vector(DRIVE_PARAMETER_NAMES)
+    switches = chain.inputs_vector(FRICTION_PARAMETER_NAMES)
+    p = dict(zip(DRIVE_PARAMETER_NAMES + FRICTION_PARAMETER_NAMES, [*drive, *switches], strict=True))
     g = chain.parameter_vector("g", spec.environment.gravity_m_s2)
     qd, qdd = dk.qd, dk.qdd
     B = dk.bodies

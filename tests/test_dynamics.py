@@ -267,6 +267,7 @@ def test_jacobians_against_central_differences(machine: Machine, block: str) -> 
     assert np.allclose(jac["torque"], machine.motor_torques(q, qd, qdd, **options), rtol=1e-13, atol=1e-13)
     drive = DriveParameters.from_model(machine.model)
     if block == "drive":
+        assert DriveParameters.from_vector(drive.vector()) == drive
         base = drive.vector()
         base[0] = 8.0
         for k in range(base.size):
@@ -275,14 +276,7 @@ def test_jacobians_against_central_differences(machine: Machine, block: str) -> 
             for sign in (1, -1):
                 v = base.copy()
                 v[k] += sign * h
-                changed = DriveParameters(
-                    payload_kg=v[0],
-                    payload_inertia_per_kg_m2=tuple(v[1:4]),
-                    lead_m=tuple(v[4:7]),
-                    wrist_reduction=tuple(map(tuple, v[7:16].reshape(3, 3))),
-                    rotor_inertia_kg_m2=tuple(v[16:22]),
-                    friction_torque_nm=tuple(v[22:28]),
-                )
+                changed = DriveParameters.from_vector(v)
                 values.append(
                     machine.motor_torques(
                         q, qd, qdd, drive=changed, payload_kg=v[0], friction=True, friction_speed_scale_rad_s=5.0

@@ -34,6 +34,21 @@ class DriveParameters:
             friction_torque_nm=tuple(spec.drives.screws.friction_torque_nm + spec.drives.wrist.friction_torque_nm),
         )
 
+    @classmethod
+    def from_vector(cls, vector: np.ndarray) -> DriveParameters:
+        """The inverse of :meth:`vector`."""
+        v = np.asarray(vector, dtype=float)
+        if v.shape != (len(DRIVE_PARAMETER_NAMES),):
+            raise ValueError(f"a drive vector has {len(DRIVE_PARAMETER_NAMES)} values, got shape {v.shape}")
+        return cls(
+            payload_kg=float(v[0]),
+            payload_inertia_per_kg_m2=tuple(v[1:4]),  # type: ignore[arg-type]
+            lead_m=tuple(v[4:7]),  # type: ignore[arg-type]
+            wrist_reduction=tuple(map(tuple, v[7:16].reshape(3, 3))),  # type: ignore[arg-type]
+            rotor_inertia_kg_m2=tuple(v[16:22]),
+            friction_torque_nm=tuple(v[22:28]),
+        )
+
     def with_(self, **changes: object) -> DriveParameters:
         """A copy with some fields changed (e.g. a candidate motor's rotor inertia)."""
         return replace(self, **changes)
