@@ -367,7 +367,12 @@ class Machine:
         return result
 
     def joint_to_actuator_motion(
-        self, joints: np.ndarray, joints_d: np.ndarray, joints_dd: np.ndarray, check: bool = True
+        self,
+        joints: np.ndarray,
+        joints_d: np.ndarray,
+        joints_dd: np.ndarray,
+        check: bool = True,
+        check_ranges: bool = True,
     ) -> Result:
         """(q, qd, qdd) from the serial joints (theta1, beta, alpha, th4, th5, th6) and their derivatives."""
         arrays = [
@@ -376,12 +381,14 @@ class Machine:
         if check:
             for array, prefix in zip(arrays, ("", "jd_", "jdd_"), strict=True):
                 checks.check_finite("joints", array, tuple(prefix + n for n in JOINT_NAMES))
-            checks.check_ranges({n: arrays[0][:, k] for k, n in enumerate(JOINT_NAMES)}, self.limits)
+            if check_ranges:
+                checks.check_ranges({n: arrays[0][:, k] for k, n in enumerate(JOINT_NAMES)}, self.limits)
         function = self.function("joint_to_actuator_motion")
         result = Result(function(*arrays), function.info.outputs)
         if check:
+            checks.check_outputs_finite("joint to actuator map", result.array, result.names)
             q = result.vector("q_", Q_NAMES)
-            self.direct_kinematics(q)
+            self.direct_kinematics(q, check_ranges=check_ranges)
         return result
 
 

@@ -10,7 +10,6 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import tomllib
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any
@@ -20,10 +19,11 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    ValidationError,
     field_validator,
     model_validator,
 )
+
+from .validation import parse_toml, validate
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Range = Annotated[list[float], Field(min_length=2, max_length=2)]
@@ -150,16 +150,33 @@ class Payload(_Strict):
         return self
 
 
-class ScrewDrives(_Strict):
+NonNegative3 = Annotated[list[Annotated[float, Field(ge=0.0)]], Field(min_length=3, max_length=3)]
+
+
+class _DriveInertia(_Strict):
+    rotor_inertia_kg_m2: NonNegative3
+    transmission_inertia_kg_m2: NonNegative3 = [0.0, 0.0, 0.0]
+
+    @model_validator(mode="after")
+    def _split(self) -> _DriveInertia:
+        pairs = zip(self.rotor_inertia_kg_m2, self.transmission_inertia_kg_m2, strict=True)
+        for k, (total, transmission) in enumerate(pairs):
+            if transmission > total:
+                raise ValueError(
+                    f"transmission_inertia_kg_m2[{k}] = {transmission} exceeds rotor_inertia_kg_m2[{k}] = {total}, "
+                    "which includes it"
+                )
+        return self
+
+
+class ScrewDrives(_DriveInertia):
     lead_m: Annotated[list[Annotated[float, Field(gt=0.0)]], Field(min_length=3, max_length=3)]
-    rotor_inertia_kg_m2: Annotated[list[Annotated[float, Field(ge=0.0)]], Field(min_length=3, max_length=3)]
-    friction_torque_nm: Annotated[list[Annotated[float, Field(ge=0.0)]], Field(min_length=3, max_length=3)]
+    friction_torque_nm: NonNegative3
 
 
-class WristDrive(_Strict):
+class WristDrive(_DriveInertia):
     reduction: Annotated[list[Triple], Field(min_length=3, max_length=3)]
-    rotor_inertia_kg_m2: Annotated[list[Annotated[float, Field(ge=0.0)]], Field(min_length=3, max_length=3)]
-    friction_torque_nm: Annotated[list[Annotated[float, Field(ge=0.0)]], Field(min_length=3, max_length=3)]
+    friction_torque_nm: NonNegative3
 
     @field_validator("reduction")
     @classmethod
@@ -268,26 +285,9 @@ def model_hash(spec: ModelSpec) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _format_validation(error: ValidationError, source: str) -> str:
-    lines = [f"{source}: invalid model"]
-    for item in error.errors():
-        location = ".".join(str(part) for part in item["loc"]) or "(top level)"
-        message = item["msg"]
-        if item["type"] == "extra_forbidden":
-            message = "unknown field"
-        elif item["type"] == "missing":
-            message = "missing field"
-        lines.append(f"  {location}: {message}")
-    return "\n".join(lines)
-
-
 def parse_model(data: dict[str, Any], source: str = "<model>") -> Model:
     """Validate a model given as a nested dict (as read from TOML)."""
-    try:
-        spec = ModelSpec.model_validate(data)
-    except ValidationError as error:
-        raise ModelError(_format_validation(error, source)) from None
-    return Model(spec, source)
+    return Model(validate(ModelSpec, data, source, "model", ModelError), source)
 
 
 def load_model(path: str | Path | None = None) -> Model:
@@ -302,11 +302,7 @@ def load_model(path: str | Path | None = None) -> Model:
             text = path.read_text()
         except OSError as error:
             raise ModelError(f"{source}: cannot read model file: {error.strerror}") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise ModelError(f"{source}: not valid TOML: {error}") from None
-    return parse_model(data, source)
+    return parse_model(parse_toml(text, source, ModelError), source)
 
 
 def _rz(angle: float) -> np.ndarray:

@@ -172,19 +172,25 @@ class PointToPointMove:
             if len(getattr(self, name)) != 6:
                 raise ValueError(f"{name} must have 6 values")
 
-    def actuator_motion(self, machine: Machine, rate_hz: float) -> ActuatorMotion:
+    @property
+    def profile(self) -> Profile:
+        """The unit-distance profile every coordinate follows (scaled by its own travel)."""
+        delta = np.subtract(self.end, self.start)
+        return synchronized_profile(delta, np.asarray(self.speed_limits), np.asarray(self.acceleration_limits))
+
+    def actuator_motion(self, machine: Machine, rate_hz: float, check_ranges: bool = True) -> ActuatorMotion:
         start, end = np.asarray(self.start, dtype=float), np.asarray(self.end, dtype=float)
         delta = end - start
-        profile = synchronized_profile(delta, np.asarray(self.speed_limits), np.asarray(self.acceleration_limits))
+        profile = self.profile
         t = sample_times(profile.duration, rate_hz)
         s, sd, sdd = profile.evaluate(t)
         x = start + s[:, None] * delta
         xd = sd[:, None] * delta
         xdd = sdd[:, None] * delta
         if self.space == "actuator":
-            machine.direct_kinematics(x)
+            machine.direct_kinematics(x, check_ranges=check_ranges)
             return ActuatorMotion(t, x, xd, xdd)
-        result = machine.joint_to_actuator_motion(x, xd, xdd)
+        result = machine.joint_to_actuator_motion(x, xd, xdd, check_ranges=check_ranges)
         return ActuatorMotion(
             t, result.vector("q_", Q_NAMES), result.vector("qd_", Q_NAMES), result.vector("qdd_", Q_NAMES)
         )

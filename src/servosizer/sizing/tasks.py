@@ -1,0 +1,363 @@
+"""Task files: sequences of moves and dwells, turned into sampled actuator motion.
+
+A task file (TOML, documented in ``docs/task-format.md``) holds one or more
+``[[task]]`` tables, each with a start pose and a list of ``[[task.move]]``
+tables: ``linear`` (rectilinear TCP move at constant orientation), ``joint``
+and ``actuator`` (synchronized point-to-point moves) and ``dwell``. Every move
+goes from rest to rest, from where the previous one ended; each may set its
+own payload. A task that ``repeat``\\ s is a cycle: it must end where it starts.
+
+Errors name the file, the task, the move and the time at which it fails.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from ..checks import KinematicsError
+from ..machine import Machine
+from ..names import JOINT_NAMES, Q_NAMES
+from ..trajectory import ActuatorMotion, LinearMove, PointToPointMove, sample_times
+from ..validation import parse_toml, read_toml, validate
+
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
+Positive3 = Annotated[list[Annotated[float, Field(gt=0.0)]], Field(min_length=3, max_length=3)]
+Positive6 = Annotated[list[Annotated[float, Field(gt=0.0)]], Field(min_length=6, max_length=6)]
+DEG = math.pi / 180.0
+
+
+class TaskError(ValueError):
+    """A task file that cannot be used, or a move that cannot be executed, naming where and when."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Start(_Strict):
+    """The start pose: a TCP pose, the serial joints, or the actuator coordinates (exactly one)."""
+
+    tcp_m: Vec3 | None = None
+    rotation: Annotated[list[Vec3], Field(min_length=3, max_length=3)] | None = None
+    joints_deg: Vec6 | None = Field(default=None, description="theta1, beta, alpha, theta4, theta5, theta6")
+    strokes_m: Vec3 | None = None
+    wrist_deg: Vec3 | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> Start:
+        given = [
+            name
+            for name, present in (
+                ("tcp_m", self.tcp_m is not None),
+                ("joints_deg", self.joints_deg is not None),
+                ("strokes_m", self.strokes_m is not None),
+            )
+            if present
+        ]
+        if len(given) != 1:
+            raise ValueError("give exactly one of tcp_m (with rotation), joints_deg, strokes_m (with wrist_deg)")
+        if (self.tcp_m is None) != (self.rotation is None):
+            raise ValueError("tcp_m and rotation go together")
+        if (self.strokes_m is None) != (self.wrist_deg is None):
+            raise ValueError("strokes_m and wrist_deg go together")
+        return self
+
+
+class _Move(_Strict):
+    name: str = ""
+    payload_kg: float | None = Field(default=None, ge=0.0)
+
+
+class Linear(_Move):
+    type: Literal["linear"]
+    to_m: Vec3
+    acceleration_m_s2: float = Field(gt=0.0)
+    speed_m_s: float | None = Field(default=None, gt=0.0, description="cruise speed; omit for a triangle")
+
+
+class Joint(_Move):
+    type: Literal["joint"]
+    to_deg: Vec6
+    speed_deg_s: Positive6
+    acceleration_deg_s2: Positive6
+
+
+class Actuator(_Move):
+    type: Literal["actuator"]
+    strokes_m: Vec3
+    wrist_deg: Vec3
+    stroke_speed_m_s: Positive3
+    stroke_acceleration_m_s2: Positive3
+    wrist_speed_deg_s: Positive3
+    wrist_acceleration_deg_s2: Positive3
+
+
+class Dwell(_Move):
+    type: Literal["dwell"]
+    duration_s: float = Field(gt=0.0)
+
+
+Move = Annotated[Linear | Joint | Actuator | Dwell, Field(discriminator="type")]
+
+
+class TaskSpec(_Strict):
+    name: str = Field(min_length=1)
+    description: str = ""
+    rate_hz: float = Field(default=1000.0, gt=0.0)
+    repeat: bool = Field(default=False, description="the task is a cycle repeated without end")
+    payload_kg: float | None = Field(default=None, ge=0.0, description="default payload; the model's if omitted")
+    allow_range_violations: bool = False
+    start: Start
+    move: list[Move] = Field(min_length=1)
+
+
+class TaskFileSpec(_Strict):
+    task: list[TaskSpec] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _unique(self) -> TaskFileSpec:
+        names = [t.name for t in self.task]
+        for name in names:
+            if names.count(name) > 1:
+                raise ValueError(f"task name {name!r} appears twice")
+        return self
+
+
+@dataclass(frozen=True)
+class Segment:
+    """One move of a task, as executed: where it sits in time and in the sample arrays."""
+
+    label: str
+    kind: str
+    start_s: float
+    end_s: float
+    first: int
+    stop: int
+    payload_kg: float
+
+
+@dataclass
+class TaskMotion:
+    """A task sampled in actuator coordinates, with a payload and a move index per sample."""
+
+    name: str
+    description: str
+    repeat: bool
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    payload_kg: np.ndarray
+    segments: list[Segment]
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+
+@dataclass(frozen=True)
+class TaskFile:
+    source: str
+    spec: TaskFileSpec
+
+
+def load_tasks(path: str | Path | None = None) -> TaskFile:
+    """A task file, or the shipped reference task (``None``)."""
+    if path is None:
+        source = "reference-task.toml (shipped)"
+        data = parse_toml(
+            resources.files("servosizer.data").joinpath("reference-task.toml").read_text(), source, TaskError
+        )
+    else:
+        source = str(path)
+        data = read_toml(path, TaskError, "task file")
+    return TaskFile(source, validate(TaskFileSpec, data, source, "task file", TaskError, _locate(data)))
+
+
+def _locate(data: dict):
+    """Name tasks and moves in validation errors: ``task[0] 'pick'.move[2] (linear).to_m``."""
+
+    def locate(location: tuple) -> str:
+        parts: list[str] = []
+        items = data
+        k = 0
+        while k < len(location):
+            part = location[k]
+            if isinstance(part, str) and k + 1 < len(location) and isinstance(location[k + 1], int):
+                index = location[k + 1]
+                listed = items.get(part) if isinstance(items, dict) else None
+                item = listed[index] if isinstance(listed, list) and index < len(listed) else None
+                label = f"{part}[{index}]"
+                if isinstance(item, dict) and (item.get("name") or item.get("type")):
+                    label += f" ({item.get('name') or item.get('type')!s})"
+                parts.append(label)
+                items = item if isinstance(item, dict) else {}
+                k += 2
+                if k < len(location) and location[k] in ("linear", "joint", "actuator", "dwell"):
+                    k += 1  # pydantic's tag of the union member
+                continue
+            parts.append(str(part))
+            items = items.get(part, {}) if isinstance(items, dict) else {}
+            k += 1
+        return ".".join(parts) or "(top level)"
+
+    return locate
+
+
+# -- execution ------------------------------------------------------------------------------
+def task_motions(machine: Machine, tasks: TaskFile) -> list[TaskMotion]:
+    """Every task of a file, sampled; a move that cannot be executed raises :class:`TaskError`."""
+    return [build_task(machine, spec, f"{tasks.source}: task {spec.name!r}") for spec in tasks.spec.task]
+
+
+def build_task(machine: Machine, spec: TaskSpec, where: str) -> TaskMotion:
+    """Sample one task: moves in order, each from the previous end, payload per move."""
+    default_payload = machine.model.spec.payload.mass_kg if spec.payload_kg is None else spec.payload_kg
+    q = _start_q(machine, spec.start, f"{where}: start")
+    pieces: list[ActuatorMotion] = []
+    segments: list[Segment] = []
+    warnings: list[str] = []
+    clock = 0.0
+    first = 0
+    for index, move in enumerate(spec.move):
+        label = f"move[{index}]" + (f" {move.name!r}" if move.name else "") + f" ({move.type})"
+        payload = default_payload if move.payload_kg is None else move.payload_kg
+        context = f"{where}, {label}"
+        try:
+            planned, duration_s = _plan(machine, move, q)
+        except (KinematicsError, ValueError) as error:
+            raise TaskError(f"{context}, at t = {clock:.3f} s: {error}") from None
+        try:
+            motion = _execute(machine, planned, duration_s, q, spec.rate_hz, not spec.allow_range_violations)
+        except KinematicsError as error:
+            local = sample_times(duration_s, spec.rate_hz)
+            time = clock + float(local[min(error.sample, local.size - 1)])
+            raise TaskError(f"{context}, at t = {time:.3f} s: {error}") from None
+        except ValueError as error:
+            raise TaskError(f"{context}: {error}") from None
+        for violation in machine.range_violations(motion.q):
+            warnings.append(f"{label} leaves a range at t = {clock + motion.t[violation.sample]:.3f} s: {violation}")
+        shifted = ActuatorMotion(motion.t + clock, motion.q, motion.qd, motion.qdd)
+        pieces.append(shifted)
+        stop = first + motion.t.size
+        segments.append(Segment(label, move.type, clock, clock + float(motion.t[-1]), first, stop, payload))
+        first = stop
+        clock += float(motion.t[-1])
+        q = motion.q[-1]
+    payload_kg = np.concatenate([np.full(s.stop - s.first, s.payload_kg) for s in segments])
+    result = TaskMotion(
+        name=spec.name,
+        description=spec.description,
+        repeat=spec.repeat,
+        t=np.concatenate([p.t for p in pieces]),
+        q=np.concatenate([p.q for p in pieces]),
+        qd=np.concatenate([p.qd for p in pieces]),
+        qdd=np.concatenate([p.qdd for p in pieces]),
+        payload_kg=payload_kg,
+        segments=segments,
+        warnings=warnings,
+    )
+    if spec.repeat:
+        gap = np.abs(result.q[-1] - result.q[0])
+        if gap.max() > 1e-6:
+            k = int(np.argmax(gap))
+            raise TaskError(
+                f"{where}: repeat = true but the task ends {gap[k]:.3g} away from its start in {Q_NAMES[k]}; "
+                "a cycle must return to its start pose"
+            )
+    return result
+
+
+def _start_q(machine: Machine, start: Start, where: str) -> np.ndarray:
+    try:
+        if start.tcp_m is not None:
+            pose = np.concatenate([start.tcp_m, np.asarray(start.rotation, dtype=float).reshape(9)])
+            result = machine.inverse_kinematics(pose[None, :], check_ranges=False)
+            return result.vector("", Q_NAMES)[0]
+        if start.joints_deg is not None:
+            joints = np.asarray(start.joints_deg, dtype=float)[None, :] * DEG
+            zero = np.zeros_like(joints)
+            return machine.joint_to_actuator_motion(joints, zero, zero).vector("q_", Q_NAMES)[0]
+        q = np.concatenate([start.strokes_m, np.asarray(start.wrist_deg) * DEG])
+        machine.direct_kinematics(q[None, :], check_ranges=False)
+        return q
+    except KinematicsError as error:
+        raise TaskError(f"{where}: {error}") from None
+
+
+def _joints_of(machine: Machine, q: np.ndarray) -> np.ndarray:
+    result = machine.direct_kinematics(q[None, :], check_ranges=False)
+    return np.array([result["theta1"][0], result["beta"][0], result["alpha"][0], *q[3:]])
+
+
+def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell, q: np.ndarray):
+    """The move as a trajectory object from the current actuator coordinates, and its duration (s)."""
+    if isinstance(move, Dwell):
+        return None, move.duration_s
+    if isinstance(move, Linear):
+        start = machine.direct_kinematics(q[None, :], check_ranges=False)
+        line = LinearMove(
+            tuple(start.vector("tcp_", ("x", "y", "z"))[0]),
+            tuple(move.to_m),
+            tuple(map(tuple, start.rotation()[0])),
+            move.acceleration_m_s2,
+            move.speed_m_s,
+        )
+        return line, line.profile.duration
+    if isinstance(move, Joint):
+        ptp = PointToPointMove(
+            tuple(_joints_of(machine, q)),
+            tuple(np.asarray(move.to_deg) * DEG),
+            tuple(np.asarray(move.speed_deg_s) * DEG),
+            tuple(np.asarray(move.acceleration_deg_s2) * DEG),
+            space="joint",
+        )
+        return ptp, ptp.profile.duration
+    target = np.concatenate([move.strokes_m, np.asarray(move.wrist_deg) * DEG])
+    speeds = np.concatenate([move.stroke_speed_m_s, np.asarray(move.wrist_speed_deg_s) * DEG])
+    accelerations = np.concatenate([move.stroke_acceleration_m_s2, np.asarray(move.wrist_acceleration_deg_s2) * DEG])
+    ptp = PointToPointMove(tuple(q), tuple(target), tuple(speeds), tuple(accelerations), space="actuator")
+    return ptp, ptp.profile.duration
+
+
+def _execute(
+    machine: Machine,
+    planned: LinearMove | PointToPointMove | None,
+    duration_s: float,
+    q: np.ndarray,
+    rate_hz: float,
+    check_ranges: bool,
+) -> ActuatorMotion:
+    if planned is None:
+        t = sample_times(duration_s, rate_hz)
+        zero = np.zeros((t.size, 6))
+        return ActuatorMotion(t, np.repeat(q[None, :], t.size, axis=0), zero, zero.copy())
+    motion = planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges)
+    if isinstance(planned, LinearMove):
+        _continue_wrist(motion.q, q)
+    return motion
+
+
+def _continue_wrist(q: np.ndarray, previous: np.ndarray) -> None:
+    """Shift theta4, theta6 by whole turns so a linear move starts where the last move ended."""
+    for k in (3, 5):
+        q[:, k] += 2.0 * math.pi * round((previous[k] - q[0, k]) / (2.0 * math.pi))
+    gap = np.abs(q[0] - previous)
+    if gap.max() > 1e-6:
+        k = int(np.argmax(gap))
+        raise ValueError(
+            f"the inverse kinematics starts this move {gap[k]:.3g} away from where the last one ended in "
+            f"{Q_NAMES[k]} (another wrist solution); reach this pose with a joint move first"
+        )
+
+
+__all__ = ["JOINT_NAMES", "Segment", "TaskError", "TaskFile", "TaskMotion", "load_tasks", "task_motions"]
