@@ -254,14 +254,16 @@ def build_task(machine: Machine, spec: TaskSpec, where: str) -> TaskMotion:
         clock += float(motion.t[-1])
         q = motion.q[-1]
     payload_kg = np.concatenate([np.full(s.stop - s.first, s.payload_kg) for s in segments])
+    qd = _snap_to_rest(np.concatenate([p.qd for p in pieces]))
+    qdd = _snap_to_rest(np.concatenate([p.qdd for p in pieces]))
     result = TaskMotion(
         name=spec.name,
         description=spec.description,
         repeat=spec.repeat,
         t=np.concatenate([p.t for p in pieces]),
         q=np.concatenate([p.q for p in pieces]),
-        qd=np.concatenate([p.qd for p in pieces]),
-        qdd=np.concatenate([p.qdd for p in pieces]),
+        qd=qd,
+        qdd=qdd,
         payload_kg=payload_kg,
         segments=segments,
         warnings=warnings,
@@ -275,6 +277,16 @@ def build_task(machine: Machine, spec: TaskSpec, where: str) -> TaskMotion:
                 "a cycle must return to its start pose"
             )
     return result
+
+
+#: Rates below this (m/s, rad/s, m/s², rad/s²) are rounding noise of the inverse kinematics.
+REST_TOLERANCE = 1e-10
+
+
+def _snap_to_rest(rates: np.ndarray) -> np.ndarray:
+    """Set rates that are rounding noise to exactly 0: the friction rule takes the sign of a speed,
+    and a coordinate that does not move (theta4 along the reference line: 1e-14 rad/s) is at rest."""
+    return np.where(np.abs(rates) < REST_TOLERANCE, 0.0, rates)
 
 
 def _start_q(machine: Machine, start: Start, where: str) -> np.ndarray:
