@@ -1,4 +1,4 @@
-"""The command line: ``servosizer generate | kinematics | ik | task | bench``."""
+"""The command line: ``servosizer size | task | dynamics | kinematics | ik | generate | bench``."""
 
 from __future__ import annotations
 
@@ -279,6 +279,142 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
             console.print(motors)
     except KinematicsError as error:
         fail(str(error))
+
+
+@main.command()
+@model_option
+@code_dir_option
+@click.option(
+    "--task",
+    "task_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Task file (default: the shipped reference task, trapezoidal and triangular).",
+)
+@click.option(
+    "--catalog",
+    "catalog_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Motor catalog (default: the shipped representative catalog).",
+)
+@click.option(
+    "--out",
+    "out_dir",
+    type=click.Path(file_okay=False),
+    default="servosizer-report",
+    show_default=True,
+    help="Report directory (replaced as a whole when the run succeeds).",
+)
+@click.option(
+    "--inertia-ratio-max",
+    default=10.0,
+    show_default=True,
+    type=float,
+    help="Largest load inertia (reflected to the motor) over rotor inertia.",
+)
+@click.option(
+    "--friction-speed-scale",
+    default=0.0,
+    show_default=True,
+    type=float,
+    help="0: the paper's sign rule; W > 0: smooth friction Mt0 w / sqrt(w^2 + W^2) (rad/s).",
+)
+def size(
+    model_path: str | None,
+    code_dir: str | None,
+    task_path: str | None,
+    catalog_path: str | None,
+    out_dir: str,
+    inertia_ratio_max: float,
+    friction_speed_scale: float,
+) -> None:
+    """Choose every axis's motor for the tasks and write the report (HTML, figures, summary.json, samples.csv).
+
+    Exit status: 0 when every axis has a motor, 3 when some axis has none that passes (the
+    report is still written), 1 on bad input (nothing is written).
+    """
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from .report.bundle import report_files, write_directory_atomically
+    from .report.summary import Sources
+    from .sizing.catalog import CatalogError, load_catalog
+    from .sizing.selection import SizingError, SizingOptions, select_motors
+    from .sizing.tasks import TaskError, load_tasks, task_motions
+
+    machine = _load_machine(model_path, code_dir)
+    console = Console(stderr=True)
+    try:
+        options = SizingOptions(inertia_ratio_max=inertia_ratio_max, friction_speed_scale_rad_s=friction_speed_scale)
+        catalog = load_catalog(catalog_path)
+        task_file = load_tasks(task_path)
+        with Progress(
+            TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(), console=console, transient=True
+        ) as progress:
+            step = progress.add_task("sampling the tasks", total=None)
+            tasks = task_motions(machine, task_file)
+            progress.update(step, description="selecting motors (iteration 1)")
+            sizing = select_motors(
+                machine,
+                tasks,
+                catalog,
+                options,
+                on_iteration=lambda k, _: progress.update(step, description=f"selecting motors (iteration {k + 2})"),
+            )
+            figure_count = 1 + 6 + 2 * len(tasks)
+            progress.update(step, description="drawing figures", total=figure_count, completed=0)
+            files, summary = report_files(
+                sizing,
+                machine,
+                Sources(model_path or machine.model.source, task_file.source, catalog.source),
+                on_figure=lambda name: progress.advance(step),
+            )
+            progress.update(step, description="writing the report")
+            target = write_directory_atomically(out_dir, files)
+    except (CatalogError, TaskError, SizingError, ValueError) as error:
+        fail(str(error))
+        return
+    _print_summary(Console(), summary)
+    Console().print(f"report: {target / 'report.html'} (summary.json, samples.csv, figures/ beside it)")
+    if not summary["complete"]:
+        sys.exit(3)
+
+
+def _print_summary(console: Console, summary: dict) -> None:
+    from .sizing.motor_checks import CHECK_SHORT
+
+    for task in summary["tasks"]:
+        for warning in task["warnings"]:
+            console.print(f"[bold yellow]warning[/] ({task['name']}): {warning}")
+    table = RichTable(
+        title=f"motor selection: {summary['model']['name']}, {summary['catalog']['name']}", title_justify="left"
+    )
+    for column in ("axis", "motor", "next", "binding check", "util.", "peak |M| N·m", "RMS N·m", "peak |ω| rad/s"):
+        table.add_column(column, justify="left" if column in ("motor", "next", "binding check") else "right")
+    for axis, record in summary["axes"].items():
+        binding = record["binding"]
+        table.add_row(
+            axis,
+            record["motor"] or "[red]none passes[/]",
+            record["runner_up"] or "-",
+            f"{CHECK_SHORT[binding['check']]} ({binding['task']})" if binding else "-",
+            f"{100 * binding['utilisation']:.0f} %" if binding and binding["utilisation"] is not None else "-",
+            f"{record['peak_torque_nm']:.3f}",
+            f"{record['rms_torque_nm']:.3f}",
+            f"{record['peak_speed_rad_s']:.1f}",
+        )
+    console.print(table)
+    advisories = [
+        f"{axis}: regenerated {rec['checks'][task]['regeneration']['demand']:.1f} J per "
+        f"{'cycle' if any(t['repeat'] for t in summary['tasks'] if t['name'] == task) else 'run'} of {task} "
+        f"(amplifier absorbs {rec['checks'][task]['regeneration']['capacity']:.0f} J): a braking resistor is needed"
+        for axis, rec in summary["axes"].items()
+        if rec.get("checks")
+        for task in rec["checks"]
+        if not rec["checks"][task]["regeneration"]["passed"]
+    ]
+    for line in advisories:
+        console.print(f"[yellow]advice[/]: {line}")
 
 
 @main.command()

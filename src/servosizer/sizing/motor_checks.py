@@ -27,6 +27,16 @@ CHECK_TITLES = {
     "regeneration": "regenerated energy vs amplifier absorption",
 }
 
+CHECK_SHORT = {
+    "peak_torque": "peak torque",
+    "speed": "speed",
+    "rms_torque": "RMS torque",
+    "thermal": "thermal",
+    "holding": "holding",
+    "inertia_ratio": "inertia ratio",
+    "regeneration": "regeneration",
+}
+
 #: What the checks leave out (said in every report).
 NOT_CHECKED = (
     "the amplifier's current and voltage limits other than through the motor's peak curve, and the amplifier's "

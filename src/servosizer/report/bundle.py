@@ -1,0 +1,73 @@
+"""A sizing run's report directory: figures, HTML, summary.json and samples.csv, written as a whole.
+
+Everything is computed first and written into a fresh directory beside the
+target, which then takes the target's place: a failed run leaves the previous
+report untouched and no partial one.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import matplotlib.pyplot as plt
+
+from ..machine import Machine
+from ..sizing.selection import AXES, Sizing
+from . import drawing, figures
+from .html import png_bytes, render_report
+from .summary import Sources, samples_csv, summary_dict
+
+
+def report_files(
+    sizing: Sizing, machine: Machine, sources: Sources, on_figure: Callable[[str], None] | None = None
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """Every file of the report, by relative path, and the summary."""
+    pictures: dict[str, Any] = {"utilisation": lambda: figures.utilisation_figure(sizing)}
+    for axis, name in enumerate(AXES):
+        pictures[f"torque_speed_{name}"] = lambda axis=axis: figures.torque_speed_figure(sizing, axis)
+    for index, dynamics in enumerate(sizing.dynamics):
+        pictures[f"drawing_{index}"] = lambda task=dynamics.task: drawing.drawing_figure(machine, task)
+        pictures[f"history_{index}"] = lambda index=index: figures.time_history_figure(sizing, index)
+    figures_png: dict[str, bytes] = {}
+    for name, make in pictures.items():
+        if on_figure is not None:
+            on_figure(name)
+        figure = make()
+        figures_png[name] = png_bytes(figure)
+        plt.close(figure)
+    summary = summary_dict(sizing, machine, sources)
+    files = {f"figures/{name}.png": data for name, data in figures_png.items()}
+    files["report.html"] = render_report(sizing, summary, figures_png).encode()
+    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode()
+    files["samples.csv"] = samples_csv(sizing).encode()
+    return files, summary
+
+
+def write_directory_atomically(out_dir: str | Path, files: dict[str, bytes]) -> Path:
+    """Write ``files`` into a new directory, then swap it in for ``out_dir``."""
+    target = Path(out_dir).resolve()
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.new-"))
+    try:
+        for relative, data in files.items():
+            path = staging / relative
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_bytes(data)
+        staging.chmod(0o755)
+        if target.exists():
+            retired = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.old-"))
+            retired.rmdir()
+            target.rename(retired)
+            staging.rename(target)
+            shutil.rmtree(retired, ignore_errors=True)
+        else:
+            staging.rename(target)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return target

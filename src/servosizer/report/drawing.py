@@ -1,0 +1,137 @@
+"""A line drawing of the manipulator from the compiled body poses: every body, the loops closed."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..machine import Machine, Result
+from ..sizing.tasks import TaskMotion
+
+#: Drawn length of a cylinder housing and of a rod, as multiples of their centre-of-mass distances.
+HOUSING_PER_COM = 2.0
+ROD_PER_COM = 2.0
+
+
+def _frame(poses: Result, body: str, sample: int) -> tuple[np.ndarray, np.ndarray]:
+    rotation = np.array([[poses[f"{body}.r{i}{j}"][sample] for j in range(1, 4)] for i in range(1, 4)])
+    origin = np.array([poses[f"{body}.origin_{c}"][sample] for c in "xyz"])
+    return rotation, origin
+
+
+def skeleton(machine: Machine, q: np.ndarray) -> dict[str, list[np.ndarray]]:
+    """World polylines of each body at one configuration q (6,), keyed by body."""
+    poses = machine.body_poses(q[None, :], check=False)
+    spec = machine.model.spec
+    points = spec.points
+
+    def at(body: str, local: list[float] | np.ndarray) -> np.ndarray:
+        rotation, origin = _frame(poses, body, 0)
+        return rotation @ np.asarray(local, dtype=float) + origin
+
+    lines: dict[str, list[np.ndarray]] = {}
+    d = np.asarray(points.D_column_m)
+    lines["column"] = [
+        at("column", [0.0, 0.0, 0.0]),
+        at("column", [0.0, 0.0, d[2]]),
+        at("column", d),
+    ]
+    lines["column lever"] = [at("column", [0.0, 0.0, points.L_column_m[2]]), at("column", points.L_column_m)]
+    lines["column pivots"] = [
+        at("column", points.A_column_m),
+        at("column", [0.0, points.A_column_m[1], points.A_column_m[2]]),
+        at("column", [0.0, 0.0, points.A_column_m[2]]),
+    ]
+    lines["carrier"] = [at("column", points.A_column_m), at("column", points.B_column_m)]
+    lines["outrigger"] = [at("outrigger", [0.0, 0.0, 0.0]), at("outrigger", points.W_outrigger_m)]
+    lines["outrigger to P"] = [
+        at("outrigger", [points.P_outrigger_m[0], 0.0, 0.0]),
+        at("outrigger", points.P_outrigger_m),
+    ]
+    housing = HOUSING_PER_COM * spec.actuators.cylinder.com_from_pivot_m
+    rod = ROD_PER_COM * spec.actuators.rod.com_behind_tip_m
+    for cylinder, rod_body, axis in (("cylinder1", "rod1", 0), ("cylinder2", "rod2", 2), ("cylinder3", "rod3", 2)):
+        direction = np.zeros(3)
+        direction[axis] = 1.0
+        stroke = q[int(cylinder[-1]) - 1]
+        lines[cylinder] = [at(cylinder, [0.0, 0.0, 0.0]), at(cylinder, min(housing, stroke) * direction)]
+        lines[rod_body] = [at(rod_body, -min(rod, stroke) * direction), at(rod_body, [0.0, 0.0, 0.0])]
+    tcp = np.asarray(points.TCP_flange_m)
+    lines["wrist"] = [at("link4", [0.0, 0.0, 0.0]), at("link6", [0.0, 0.0, 0.0]), at("link6", tcp)]
+    lines["tool"] = [at("link6", tcp), at("link6", tcp + np.array([0.08, 0.0, 0.0]))]
+    return lines
+
+
+STYLE = {
+    "column": ("0.2", 4.0),
+    "column lever": ("0.2", 2.5),
+    "column pivots": ("0.2", 2.5),
+    "carrier": ("tab:brown", 3.0),
+    "outrigger": ("tab:blue", 4.0),
+    "outrigger to P": ("tab:blue", 2.0),
+    "cylinder1": ("tab:orange", 5.0),
+    "rod1": ("tab:red", 2.0),
+    "cylinder2": ("tab:orange", 5.0),
+    "rod2": ("tab:red", 2.0),
+    "cylinder3": ("tab:orange", 5.0),
+    "rod3": ("tab:red", 2.0),
+    "wrist": ("tab:purple", 3.0),
+    "tool": ("tab:green", 2.0),
+}
+
+
+def drawing_figure(machine: Machine, task: TaskMotion) -> Figure:
+    """The manipulator at the start, middle and end of a task, with the TCP path."""
+    samples = (0, task.t.size // 2, task.t.size - 1)
+    path = machine.direct_kinematics(task.q, check=False).vector("tcp_", ("x", "y", "z"))
+    fig = plt.figure(figsize=(15, 5.2))
+    everything = [path]
+    sketches = []
+    for sample in samples:
+        lines = skeleton(machine, task.q[sample])
+        sketches.append(lines)
+        everything.extend(np.asarray(line) for line in lines.values())
+    stacked = np.vstack(everything)
+    centre = 0.5 * (stacked.max(axis=0) + stacked.min(axis=0))
+    half = 0.5 * (stacked.max(axis=0) - stacked.min(axis=0)).max() * 1.05
+    for panel, (sample, lines) in enumerate(zip(samples, sketches, strict=True)):
+        ax = fig.add_subplot(1, 3, panel + 1, projection="3d")
+        ax.plot(*path.T, color="tab:green", lw=1.0, ls="--", label="TCP path")
+        for body, line in lines.items():
+            colour, width = STYLE[body]
+            ax.plot(*np.asarray(line).T, color=colour, lw=width, solid_capstyle="round")
+        tip = path[sample]
+        ax.scatter(*tip, color="tab:green", s=20)
+        ax.scatter(0, 0, 0, color="k", marker="^", s=40)
+        ax.set_xlim(centre[0] - half, centre[0] + half)
+        ax.set_ylim(centre[1] - half, centre[1] + half)
+        ax.set_zlim(max(0.0, centre[2] - half), max(0.0, centre[2] - half) + 2 * half)
+        ax.set_box_aspect((1, 1, 1))
+        ax.view_init(elev=22, azim=-62)
+        ax.set_xlabel("x [m]", fontsize=8)
+        ax.set_ylabel("y [m]", fontsize=8)
+        ax.set_zlabel("z [m]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.set_title(f"{('start', 'middle', 'end')[panel]}: t = {task.t[sample]:.3f} s", fontsize=10)
+    handles = [
+        plt.Line2D([], [], color=STYLE[b][0], lw=STYLE[b][1], label=label)
+        for b, label in (
+            ("column", "column (link 1) and lever"),
+            ("carrier", "carrier (link 12) axis A-B"),
+            ("cylinder1", "cylinders"),
+            ("rod1", "rods (ball-screw nuts)"),
+            ("outrigger", "outrigger (link 3) with P"),
+            ("wrist", "wrist W to TCP"),
+            ("tool", "tool axis"),
+        )
+    ]
+    handles.append(plt.Line2D([], [], color="tab:green", ls="--", label="TCP path"))
+    fig.legend(handles=handles, loc="lower center", ncol=8, fontsize=8, frameon=False)
+    fig.suptitle(f"task {task.name!r}: the manipulator at the start, middle and end", fontsize=11)
+    fig.tight_layout(rect=(0, 0.06, 1, 0.94))
+    return fig

@@ -1,0 +1,79 @@
+"""The self-contained HTML report: every figure embedded as PNG, no external resources."""
+
+from __future__ import annotations
+
+import base64
+import io
+import math
+from typing import Any
+
+from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
+from matplotlib.figure import Figure
+
+from ..sizing.motor_checks import CHECK_SHORT, CHECK_TITLES, CHECKS
+from ..sizing.selection import AXES, Sizing
+
+
+def png_bytes(figure: Figure, dpi: int = 100) -> bytes:
+    """A figure as PNG bytes (deterministic metadata)."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi, metadata={"Software": None})
+    return buffer.getvalue()
+
+
+def _percent(value: float | None) -> str:
+    return "∞" if value is None or not math.isfinite(value) else f"{100.0 * value:.0f} %"
+
+
+def _number(value: float | None) -> str:
+    return "∞" if value is None or not math.isfinite(value) else f"{value:.3g}"
+
+
+def candidate_rows(sizing: Sizing) -> dict[str, list[dict[str, Any]]]:
+    """Per axis, every catalog motor with its worst utilisation per check over the tasks."""
+    out: dict[str, list[dict[str, Any]]] = {}
+    for selection in sizing.selections:
+        chosen = selection.chosen
+        rows = []
+        for candidate in selection.candidates:
+            utilisation = {}
+            for check in CHECKS:
+                results = [r[check] for r in candidate.checks.values()]
+                worst = max(results, key=lambda r: r.utilisation)
+                utilisation[check] = {"value": worst.utilisation, "fail": not worst.passed and not worst.advisory}
+            rows.append(
+                {
+                    "name": candidate.motor.name,
+                    "power": f"{candidate.motor.rated_power_w:g}",
+                    "torque": candidate.motor.rated_torque_nm,
+                    "inertia": candidate.motor.rotor_inertia_kg_m2,
+                    "chosen": candidate is chosen,
+                    "utilisation": utilisation,
+                }
+            )
+        out[selection.axis] = rows
+    return out
+
+
+def render_report(sizing: Sizing, summary: dict[str, Any], figures_png: dict[str, bytes]) -> str:
+    """The report as one HTML string."""
+    environment = Environment(
+        loader=PackageLoader("servosizer.report", "templates"),
+        autoescape=select_autoescape(["html", "j2"]),
+        undefined=StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
+    template = environment.get_template("report.html.j2")
+    return template.render(
+        summary=summary,
+        figures={name: base64.b64encode(data).decode("ascii") for name, data in figures_png.items()},
+        titles=CHECK_TITLES,
+        short=CHECK_SHORT,
+        checks=CHECKS,
+        axes=AXES,
+        candidates=candidate_rows(sizing),
+        catalog_description=sizing.catalog.description,
+        pct=_percent,
+        num=_number,
+    )

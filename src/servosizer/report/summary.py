@@ -1,0 +1,183 @@
+"""The machine-readable results of a sizing run: summary.json and the table of every sample."""
+
+from __future__ import annotations
+
+import io
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .. import __version__
+from ..machine import Machine
+from ..names import Q_NAMES
+from ..sizing.motor_checks import CHECK_TITLES, CHECKS, NOT_CHECKED, CheckResult
+from ..sizing.selection import AXES, Candidate, Sizing
+
+
+@dataclass(frozen=True)
+class Sources:
+    """Where the inputs came from, for the record."""
+
+    model: str
+    tasks: str
+    catalog: str
+
+
+def _finite(value: float) -> float | None:
+    """JSON has no infinity: an unbounded utilisation is written as null."""
+    return float(value) if math.isfinite(value) else None
+
+
+def check_record(result: CheckResult) -> dict[str, Any]:
+    return {
+        "utilisation": _finite(result.utilisation),
+        "margin": _finite(result.margin),
+        "passed": result.passed,
+        "advisory": result.advisory,
+        "demand": _finite(result.demand),
+        "capacity": _finite(result.capacity),
+        "unit": result.unit,
+        "detail": result.detail,
+    }
+
+
+def worst_checks(candidate: Candidate) -> dict[str, tuple[str, CheckResult]]:
+    """Per check, the task where it is closest to (or beyond) its limit."""
+    out: dict[str, tuple[str, CheckResult]] = {}
+    for task, results in candidate.checks.items():
+        for check, result in results.items():
+            if check not in out or result.utilisation > out[check][1].utilisation:
+                out[check] = (task, result)
+    return out
+
+
+def axis_figures(sizing: Sizing, axis: int) -> dict[str, float]:
+    """Peak |torque|, RMS torque (worst task) and peak |speed| of an axis with the chosen motors."""
+    n = str(axis + 1)
+    peak_torque = max(float(np.abs(d.result[f"M{n}"]).max()) for d in sizing.dynamics)
+    peak_worst = max(float((np.abs(d.result[f"M{n}"]) + d.result[f"band{n}"]).max()) for d in sizing.dynamics)
+    rms_torque = max(
+        math.sqrt(float(np.trapezoid(d.result[f"M{n}"] ** 2, d.task.t)) / max(d.task.duration_s, 1e-300))
+        for d in sizing.dynamics
+    )
+    peak_speed = max(float(np.abs(d.result[f"w{n}"]).max()) for d in sizing.dynamics)
+    return {
+        "peak_torque_nm": peak_torque,
+        "peak_torque_with_band_nm": peak_worst,
+        "rms_torque_nm": rms_torque,
+        "peak_speed_rad_s": peak_speed,
+    }
+
+
+def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str, Any]:
+    """Everything a script needs from a sizing run (SI units, names carry them)."""
+    axes: dict[str, Any] = {}
+    for axis, selection in enumerate(sizing.selections):
+        chosen, runner_up = selection.chosen, selection.runner_up
+        record: dict[str, Any] = {
+            "motor": chosen.motor.name if chosen else None,
+            "runner_up": runner_up.motor.name if runner_up else None,
+            **axis_figures(sizing, axis),
+        }
+        if chosen is not None:
+            task, binding = chosen.binding
+            record["rotor_inertia_kg_m2"] = chosen.motor.rotor_inertia_kg_m2
+            record["binding"] = {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
+            worst = worst_checks(chosen)
+            record["margins"] = {check: _finite(worst[check][1].margin) for check in CHECKS}
+            record["checks"] = {
+                task: {check: check_record(result) for check, result in results.items()}
+                for task, results in chosen.checks.items()
+            }
+        else:
+            largest = selection.candidates[-1]
+            record["binding"] = None
+            record["margins"] = None
+            record["no_motor_passes"] = [
+                {
+                    "motor": largest.motor.name,
+                    "task": task,
+                    "check": result.check,
+                    "utilisation": _finite(result.utilisation),
+                }
+                for task, result in largest.failures
+            ]
+        record["rejected_smaller"] = [
+            {
+                "motor": candidate.motor.name,
+                "fails": sorted({result.check for _, result in candidate.failures}),
+            }
+            for candidate in selection.rejected_smaller
+        ]
+        axes[selection.axis] = record
+    return {
+        "servosizer_version": __version__,
+        "complete": sizing.complete,
+        "model": {"name": machine.model.name, "source": sources.model, "sha256": machine.model.hash},
+        "catalog": {"name": sizing.catalog.name, "source": sources.catalog, "motors": len(sizing.catalog)},
+        "tasks": [
+            {
+                "name": d.task.name,
+                "source": sources.tasks,
+                "duration_s": d.task.duration_s,
+                "samples": int(d.task.t.size),
+                "repeat": d.task.repeat,
+                "warnings": d.task.warnings,
+            }
+            for d in sizing.dynamics
+        ],
+        "options": {
+            "inertia_ratio_max": sizing.options.inertia_ratio_max,
+            "friction_speed_scale_rad_s": sizing.options.friction_speed_scale_rad_s,
+        },
+        "iterations": [list(choice) for choice in sizing.history],
+        "checks": {check: CHECK_TITLES[check] for check in CHECKS},
+        "not_checked": list(NOT_CHECKED),
+        "axes": axes,
+    }
+
+
+SAMPLE_COLUMNS = (
+    "task",
+    "move",
+    "t_s",
+    "payload_kg",
+    *(f"q_{n}" for n in Q_NAMES),
+    *(f"qd_{n}" for n in Q_NAMES),
+    *(f"qdd_{n}" for n in Q_NAMES),
+    *(f"w{k}_rad_s" for k in range(1, 7)),
+    *(f"M{k}_nm" for k in range(1, 7)),
+    *(f"band{k}_nm" for k in range(1, 7)),
+)
+
+
+def samples_csv(sizing: Sizing) -> str:
+    """Every sample of every task with the chosen motors: state, motor speeds, torques, friction bands."""
+    buffer = io.StringIO()
+    buffer.write(",".join(SAMPLE_COLUMNS) + "\n")
+    for d in sizing.dynamics:
+        task = d.task
+        move = np.empty(task.t.size, dtype=object)
+        for segment in task.segments:
+            move[segment.first : segment.stop] = segment.label.replace(",", ";").replace('"', "'")
+        numbers = np.column_stack(
+            [
+                task.t,
+                task.payload_kg,
+                task.q,
+                task.qd,
+                task.qdd,
+                d.result.vector("w", tuple("123456")),
+                d.result.vector("M", tuple("123456")),
+                d.result.vector("band", tuple("123456")),
+            ]
+        )
+        name = task.name.replace(",", ";")
+        for k in range(task.t.size):
+            buffer.write(f"{name},{move[k]}," + ",".join(repr(float(x)) for x in numbers[k]) + "\n")
+    return buffer.getvalue()
+
+
+__all__ = ["AXES", "SAMPLE_COLUMNS", "Sources", "samples_csv", "summary_dict"]
