@@ -95,6 +95,7 @@ def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str
             largest = selection.candidates[-1]
             record["binding"] = None
             record["margins"] = None
+            record["checks"] = None
             record["no_motor_passes"] = [
                 {
                     "motor": largest.motor.name,

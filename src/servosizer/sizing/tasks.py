@@ -174,12 +174,13 @@ def load_tasks(path: str | Path | None = None) -> TaskFile:
     """A task file, or the shipped reference task (``None``)."""
     if path is None:
         source = "reference-task.toml (shipped)"
-        data = parse_toml(
-            resources.files("servosizer.data").joinpath("reference-task.toml").read_text(), source, TaskError
-        )
-    else:
-        source = str(path)
-        data = read_toml(path, TaskError, "task file")
+        text = resources.files("servosizer.data").joinpath("reference-task.toml").read_text()
+        return parse_tasks(parse_toml(text, source, TaskError), source)
+    return parse_tasks(read_toml(path, TaskError, "task file"), str(path))
+
+
+def parse_tasks(data: dict, source: str) -> TaskFile:
+    """Validate a task file given as a nested dict (as read from TOML); errors name task and move."""
     return TaskFile(source, validate(TaskFileSpec, data, source, "task file", TaskError, _locate(data)))
 
 
@@ -198,7 +199,7 @@ def _locate(data: dict):
                 item = listed[index] if isinstance(listed, list) and index < len(listed) else None
                 label = f"{part}[{index}]"
                 if isinstance(item, dict) and (item.get("name") or item.get("type")):
-                    label += f" ({item.get('name') or item.get('type')!s})"
+                    label += f" ({item.get('name') or item.get('type')!r})"
                 parts.append(label)
                 items = item if isinstance(item, dict) else {}
                 k += 2

@@ -1,0 +1,162 @@
+"""``servosizer size``: the report directory, its JSON and CSV, rendering in a real browser, refusals."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from servosizer.cli import main
+from servosizer.report.summary import SAMPLE_COLUMNS
+from servosizer.sizing.motor_checks import CHECKS
+
+from .conftest import ROOT
+
+CHROMIUM_FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "servosizer-report"
+    result = CliRunner().invoke(main, ["size", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    return out, result.output
+
+
+def test_report_directory(report):
+    out, output = report
+    assert {p.name for p in out.iterdir()} == {"report.html", "summary.json", "samples.csv", "figures"}
+    figures = sorted(p.name for p in (out / "figures").iterdir())
+    assert len(figures) == 1 + 6 + 2 * 2
+    assert "MI-0500" in output or "LI-" in output  # the summary goes to stdout too
+    assert "warning" in output and "beta" in output
+
+
+def test_summary_json(report, machine):
+    out, _ = report
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is True
+    assert summary["model"]["sha256"] == machine.model.hash
+    assert [t["name"] for t in summary["tasks"]] == ["trapezoidal", "triangular"]
+    for name in ("M1", "M2", "M3", "M4", "M5", "M6"):
+        record = summary["axes"][name]
+        assert record["motor"]
+        for field in ("peak_torque_nm", "rms_torque_nm", "peak_speed_rad_s"):
+            assert record[field] >= 0.0
+        assert set(record["margins"]) == set(CHECKS)
+        for task in ("trapezoidal", "triangular"):
+            for check in CHECKS:
+                entry = record["checks"][task][check]
+                if entry["utilisation"] is not None:
+                    assert entry["margin"] == pytest.approx(1.0 - entry["utilisation"])
+
+
+def test_samples_csv_holds_every_sample(report):
+    out, _ = report
+    summary = json.loads((out / "summary.json").read_text())
+    with (out / "samples.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert tuple(rows[0]) == SAMPLE_COLUMNS
+    assert len(rows) == sum(t["samples"] for t in summary["tasks"])
+    torque = np.array([float(r["M2_nm"]) for r in rows])
+    assert np.abs(torque).max() == pytest.approx(summary["axes"]["M2"]["peak_torque_nm"], rel=1e-15)
+
+
+def _chromium() -> str | None:
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+def test_report_renders_in_headless_chromium(report, tmp_path):
+    browser = _chromium()
+    if browser is None:
+        if os.environ.get("SERVOSIZER_REQUIRE_BROWSER"):
+            pytest.fail("chromium is required (SERVOSIZER_REQUIRE_BROWSER is set) but not installed")
+        pytest.skip("chromium not installed (CI installs it and sets SERVOSIZER_REQUIRE_BROWSER)")
+    out, _ = report
+    command = [
+        browser,
+        *CHROMIUM_FLAGS,
+        f"--user-data-dir={tmp_path / 'profile'}",
+        "--virtual-time-budget=5000",
+        "--dump-dom",
+        (out / "report.html").as_uri(),
+    ]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120, check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
+    dom = done.stdout
+    assert 'data-figures="ok"' in dom, "a figure failed to decode in the browser"
+    assert 'data-figure-count="11"' in dom
+    assert "Uncaught" not in done.stderr
+    screenshot = tmp_path / "report.png"
+    subprocess.run(
+        [
+            browser,
+            *CHROMIUM_FLAGS,
+            f"--user-data-dir={tmp_path / 'profile2'}",
+            "--window-size=1280,2000",
+            f"--screenshot={screenshot}",
+            (out / "report.html").as_uri(),
+        ],
+        capture_output=True,
+        timeout=120,
+        check=True,
+    )
+    assert screenshot.stat().st_size > 10_000
+
+
+def test_bad_catalog_writes_nothing_and_keeps_the_previous_report(report, tmp_path):
+    out, _ = report
+    before = (out / "summary.json").read_bytes()
+    bad = tmp_path / "bad.toml"
+    text = (ROOT / "src/servosizer/data/motors.toml").read_text()
+    bad.write_text(text.replace("[0, 0.557], [4500, 0.557]", "[0, 0.557], [4500, 0.9]", 1))
+    result = CliRunner().invoke(main, ["size", "--catalog", str(bad), "--out", str(out)])
+    assert result.exit_code == 1
+    assert "LI-0050" in result.output and "peak_curve_rpm_nm" in result.output
+    assert (out / "summary.json").read_bytes() == before
+    fresh = tmp_path / "never"
+    result = CliRunner().invoke(main, ["size", "--catalog", str(bad), "--out", str(fresh)])
+    assert result.exit_code == 1 and not fresh.exists()
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".never")]
+
+
+def test_unreachable_task_is_refused_with_move_and_time(tmp_path):
+    task = tmp_path / "far.toml"
+    task.write_text(
+        (ROOT / "tests/data/pick-and-place.toml")
+        .read_text()
+        .replace("to_m = [0.90, 0.45, 0.90]", "to_m = [0.90, 0.45, 2.9]")
+    )
+    out = tmp_path / "report"
+    result = CliRunner().invoke(main, ["size", "--task", str(task), "--out", str(out)])
+    assert result.exit_code == 1
+    assert "move[2] 'lift' (linear), at t = " in result.output
+    assert not out.exists()
+
+
+def test_no_passing_motor_exits_3_with_a_report(tmp_path):
+    catalog = tmp_path / "tiny.toml"
+    text = (ROOT / "src/servosizer/data/motors.toml").read_text()
+    head, *motors = text.split("[[motor]]")
+    catalog.write_text(head + "[[motor]]" + motors[0])
+    out = tmp_path / "report"
+    result = CliRunner().invoke(main, ["size", "--catalog", str(catalog), "--out", str(out)])
+    assert result.exit_code == 3, result.output
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False
+    assert summary["axes"]["M1"]["motor"] is None and summary["axes"]["M1"]["no_motor_passes"]
