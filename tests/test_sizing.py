@@ -43,7 +43,7 @@ def test_every_axis_gets_the_smallest_motor_that_passes(sizing):
             assert runner_up.passed
             order = [c.motor.name for c in selection.candidates]
             assert order.index(runner_up.motor.name) > order.index(chosen.motor.name)
-        task, binding = chosen.binding
+        _task, binding = chosen.binding
         assert binding.utilisation == max(
             r.utilisation for rs in chosen.checks.values() for r in rs.values() if not r.advisory
         )
