@@ -126,9 +126,20 @@ def _operating_curve(ax, dynamics: TaskDynamics, axis: int, colour: str) -> None
 def _zoom(ax, dynamics: TaskDynamics, axis: int, motor: Motor | None) -> None:
     """Frame the operating curve; show the envelope where it is near, name it where it is off scale."""
     n = str(axis + 1)
-    speed = max(float(np.abs(dynamics.result[f"w{n}"]).max()), 1e-3)
+    speed = float(np.abs(dynamics.result[f"w{n}"]).max())
     torque = max(float((np.abs(dynamics.result[f"M{n}"]) + dynamics.result[f"band{n}"]).max()), 1e-6)
     speed_shown, torque_shown = 1.3 * speed, 1.3 * torque
+    if speed < 1e-3 * (motor.max_speed_rad_s if motor else 1e3):
+        ax.text(
+            0.5,
+            0.9,
+            "the motor does not turn in this task: it only holds",
+            transform=ax.transAxes,
+            ha="center",
+            fontsize=8,
+            color="0.3",
+        )
+        speed_shown = 0.05 * motor.max_speed_rad_s if motor else 1.0
     if motor is not None:
         s1_stall = float(motor.continuous_torque_at(np.zeros(1))[0])
         if s1_stall <= 4.0 * torque:
