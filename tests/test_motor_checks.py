@@ -126,6 +126,9 @@ def test_constant_torque_at_constant_speed(motor):
     assert results["inertia_ratio"].utilisation == pytest.approx(2e-5 / motor.rotor_inertia_kg_m2 / 10.0, rel=1e-12)
     tau = motor.thermal_time_constant_s
     assert results["thermal"].utilisation == pytest.approx((torque / s1) ** 2 * (1 - math.exp(-2.0 / tau)), rel=1e-12)
+    assert results["thermal"].extra["time_above_s1_s"] == 0.0
+    over = check_motor(motor, demand(t, 1.2 * s1, speed), rotor_inertia_max_ratio=10.0)["thermal"]
+    assert over.extra["time_above_s1_s"] == pytest.approx(2.0, rel=1e-12)
     # Motoring all along: nothing goes back to the bus.
     assert results["regeneration"].demand == 0.0
 

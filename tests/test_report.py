@@ -59,6 +59,7 @@ def test_summary_json(report, machine):
         for field in ("peak_torque_nm", "rms_torque_nm", "peak_speed_rad_s"):
             assert record[field] >= 0.0
         assert set(record["margins"]) == set(CHECKS)
+        assert record["checks"]["triangular"]["thermal"]["time_above_s1_s"] >= 0.0
         for task in ("trapezoidal", "triangular"):
             for check in CHECKS:
                 entry = record["checks"][task][check]
@@ -93,6 +94,8 @@ def test_report_renders_in_headless_chromium(report, tmp_path):
         *CHROMIUM_FLAGS,
         f"--user-data-dir={tmp_path / 'profile'}",
         "--virtual-time-budget=5000",
+        "--enable-logging=stderr",
+        "--v=0",
         "--dump-dom",
         (out / "report.html").as_uri(),
     ]
@@ -101,7 +104,7 @@ def test_report_renders_in_headless_chromium(report, tmp_path):
     dom = done.stdout
     assert 'data-figures="ok"' in dom, "a figure failed to decode in the browser"
     assert 'data-figure-count="11"' in dom
-    assert "Uncaught" not in done.stderr
+    assert "Uncaught" not in done.stderr and "Not allowed to load" not in done.stderr
     screenshot = tmp_path / "report.png"
     subprocess.run(
         [

@@ -40,6 +40,7 @@ def check_record(result: CheckResult) -> dict[str, Any]:
         "capacity": _finite(result.capacity),
         "unit": result.unit,
         "detail": result.detail,
+        **{key: _finite(value) for key, value in result.extra.items()},
     }
 
 

@@ -8,7 +8,7 @@ integrals by the trapezoidal rule over the sample times.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -84,6 +84,7 @@ class CheckResult:
     unit: str
     sample: int | None
     detail: str
+    extra: dict[str, float] = field(default_factory=dict)  # further figures of the check (SI, named)
 
     @property
     def margin(self) -> float:
@@ -192,6 +193,7 @@ def check_motor(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float
         k,
         f"peak at t = {t[k]:.3f} s, {time_above:.3f} s above S1, tau = {motor.thermal_time_constant_s:g} s, "
         + ("periodic steady state" if demand.repeat else "from cold"),
+        {"time_above_s1_s": time_above, "peak_time_s": float(t[k])},
     )
 
     stall = float(motor.continuous_torque_at(np.zeros(1))[0])
