@@ -92,6 +92,13 @@ class DriveParameters:
         """k = lead / 2 pi for each ball-screw drive: s = k theta_m."""
         return np.asarray(self.lead_m) / (2.0 * np.pi)
 
+    def actuator_from_motor(self) -> np.ndarray:
+        """G (6x6) with qd = G theta_m_dot: diag(k) for the screws, the wrist reduction K for the wrist."""
+        g = np.zeros((6, 6))
+        g[:3, :3] = np.diag(self.screw_ratio_m_rad)
+        g[3:, 3:] = np.asarray(self.wrist_reduction, dtype=float)
+        return g
+
     def motor_rates(self, qd: np.ndarray) -> np.ndarray:
         """Motor speeds (rad/s), or accelerations from qdd, for actuator rates (N, 6)."""
         qd = np.asarray(qd, dtype=float)

@@ -147,14 +147,6 @@ def transmission_inertia(machine: Machine) -> np.ndarray:
     return np.array(drives.screws.transmission_inertia_kg_m2 + drives.wrist.transmission_inertia_kg_m2)
 
 
-def motor_space_map(drive: DriveParameters) -> np.ndarray:
-    """G with qdd = G thetadd_m: diag(k) for the screws, the wrist reduction K for the wrist."""
-    g = np.zeros((6, 6))
-    g[:3, :3] = np.diag(drive.screw_ratio_m_rad)
-    g[3:, 3:] = np.asarray(drive.wrist_reduction)
-    return g
-
-
 def evaluate_task(
     machine: Machine, task: TaskMotion, drive: DriveParameters, options: SizingOptions, transmission: np.ndarray
 ) -> TaskDynamics:
@@ -165,7 +157,7 @@ def evaluate_task(
         "check_ranges": False,
     }
     result = machine.inverse_dynamics(task.q, task.qd, task.qdd, drive=drive, **kwargs)
-    g = motor_space_map(drive)
+    g = drive.actuator_from_motor()
     load = np.empty((task.t.size, 6))
     rotors = np.asarray(drive.rotor_inertia_kg_m2, dtype=float)
     for axis in range(6):

@@ -1,0 +1,182 @@
+"""Forward dynamics of the closed-loop machine: inertia matrix, bias torques, accelerations from torques.
+
+The motor torques are affine in the accelerations, tau = A(q) qdd + b(q, qd), as long as the friction
+does not depend on qdd (friction off, or the smooth rule; the paper's sign rule at rest does):
+
+- ``A = d tau / d qdd`` comes from the compiled Jacobian kernel, or, as the paper's program did after
+  Orin and Walker, column by column from the compiled inverse dynamics with unit accelerations, zero
+  velocity and the gravity and bias removed: ``A e_j = tau(q, 0, e_j) - tau(q, 0, 0)``;
+- ``b = tau(q, qd, 0)`` is the inverse dynamics with zero acceleration;
+- the symmetric inertia matrices are ``M_q = G^-T A`` in actuated coordinates (generalized forces
+  G^-T tau) and ``M_m = A G`` in motor angles, with qd = G theta_m_dot.
+
+Every function is batched over samples: (N, 6) states in, (N, 6) or (N, 6, 6) out.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .drives import DriveParameters
+from .machine import Machine
+
+COORDINATES = ("motor_torque", "actuator", "motor")
+
+
+def _friction_must_be_smooth(friction: bool, friction_speed_scale_rad_s: float) -> None:
+    if friction and not friction_speed_scale_rad_s > 0:
+        raise ValueError(
+            "forward dynamics needs friction that does not depend on the acceleration: switch it off "
+            "(friction=False) or use the smooth rule (friction_speed_scale_rad_s > 0); the paper's sign rule "
+            "takes the sign of the acceleration at rest"
+        )
+
+
+def inertia_and_bias(
+    machine: Machine,
+    q: np.ndarray,
+    qd: np.ndarray,
+    *,
+    drive: DriveParameters | None = None,
+    payload_kg: float | np.ndarray | None = None,
+    friction: bool = True,
+    friction_speed_scale_rad_s: float = 0.5,
+    check: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
+    """A = d tau / d qdd (N, 6, 6) and b = tau(q, qd, 0) (N, 6), from one call of the compiled Jacobian."""
+    _friction_must_be_smooth(friction, friction_speed_scale_rad_s)
+    q = np.asarray(q, dtype=float)
+    jac = machine.motor_torque_jacobians(
+        q,
+        qd,
+        np.zeros_like(q),
+        drive=drive,
+        payload_kg=payload_kg,
+        friction=friction,
+        friction_speed_scale_rad_s=friction_speed_scale_rad_s,
+        check=check,
+        check_ranges=False,
+    )
+    return jac["qdd"], jac["torque"]
+
+
+def torque_inertia_orin_walker(
+    machine: Machine,
+    q: np.ndarray,
+    *,
+    drive: DriveParameters | None = None,
+    payload_kg: float | np.ndarray | None = None,
+    check: bool = True,
+) -> np.ndarray:
+    """A = d tau / d qdd (N, 6, 6) by columns from the inverse dynamics (Orin and Walker's method)."""
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    n = q.shape[0]
+    states = np.tile(q, (7, 1))
+    accelerations = np.zeros_like(states)
+    for j in range(6):
+        accelerations[(j + 1) * n : (j + 2) * n, j] = 1.0
+    payload = None if payload_kg is None or np.ndim(payload_kg) == 0 else np.tile(payload_kg, 7)
+    torque = machine.motor_torques(
+        states,
+        np.zeros_like(states),
+        accelerations,
+        drive=drive,
+        payload_kg=payload if payload is not None else payload_kg,
+        friction=False,
+        check=check,
+        check_ranges=False,
+    ).reshape(7, n, 6)
+    return (torque[1:] - torque[0]).transpose(1, 2, 0)
+
+
+def inertia_matrix(
+    machine: Machine,
+    q: np.ndarray,
+    *,
+    coordinates: str = "actuator",
+    method: str = "jacobian",
+    drive: DriveParameters | None = None,
+    payload_kg: float | np.ndarray | None = None,
+    check: bool = True,
+) -> np.ndarray:
+    """The inertia matrix (N, 6, 6), motors and rotors included.
+
+    ``coordinates``: "actuator" (symmetric, for q = s1, s2, s3, th4, th5, th6), "motor" (symmetric, for the
+    motor angles) or "motor_torque" (A = d tau / d qdd, not symmetric). ``method``: "jacobian" (the compiled
+    Jacobian kernel) or "orin_walker" (columns from the compiled inverse dynamics).
+    """
+    if coordinates not in COORDINATES:
+        raise ValueError(f"coordinates must be one of {COORDINATES}, got {coordinates!r}")
+    drive = drive or DriveParameters.from_model(machine.model)
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    if method == "jacobian":
+        a, _ = inertia_and_bias(
+            machine, q, np.zeros_like(q), drive=drive, payload_kg=payload_kg, friction=False, check=check
+        )
+    elif method == "orin_walker":
+        a = torque_inertia_orin_walker(machine, q, drive=drive, payload_kg=payload_kg, check=check)
+    else:
+        raise ValueError(f"method must be 'jacobian' or 'orin_walker', got {method!r}")
+    g = drive.actuator_from_motor()
+    if coordinates == "motor_torque":
+        return a
+    if coordinates == "motor":
+        return a @ g
+    return np.linalg.solve(g.T, a)
+
+
+def bias_torques(
+    machine: Machine,
+    q: np.ndarray,
+    qd: np.ndarray,
+    *,
+    drive: DriveParameters | None = None,
+    payload_kg: float | np.ndarray | None = None,
+    friction: bool = True,
+    friction_speed_scale_rad_s: float = 0.5,
+    check: bool = True,
+) -> np.ndarray:
+    """b = tau(q, qd, 0) (N, 6): gravity, velocity terms and friction, from the inverse dynamics."""
+    _friction_must_be_smooth(friction, friction_speed_scale_rad_s)
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    return machine.motor_torques(
+        q,
+        qd,
+        np.zeros_like(q),
+        drive=drive,
+        payload_kg=payload_kg,
+        friction=friction,
+        friction_speed_scale_rad_s=friction_speed_scale_rad_s,
+        check=check,
+        check_ranges=False,
+    )
+
+
+def forward_dynamics(
+    machine: Machine,
+    q: np.ndarray,
+    qd: np.ndarray,
+    torque_nm: np.ndarray,
+    *,
+    drive: DriveParameters | None = None,
+    payload_kg: float | np.ndarray | None = None,
+    friction: bool = True,
+    friction_speed_scale_rad_s: float = 0.5,
+    check: bool = True,
+) -> np.ndarray:
+    """The accelerations qdd (N, 6) the motor torques (N, 6) produce: A(q) qdd = tau - b(q, qd)."""
+    torque_nm = np.atleast_2d(np.asarray(torque_nm, dtype=float))
+    if check and not np.isfinite(torque_nm).all():
+        sample = int(np.flatnonzero(~np.isfinite(torque_nm).all(axis=1))[0])
+        raise ValueError(f"sample {sample}: motor torque is not finite: {torque_nm[sample].tolist()}")
+    a, b = inertia_and_bias(
+        machine,
+        q,
+        qd,
+        drive=drive,
+        payload_kg=payload_kg,
+        friction=friction,
+        friction_speed_scale_rad_s=friction_speed_scale_rad_s,
+        check=check,
+    )
+    return np.linalg.solve(a, (torque_nm - b)[..., None])[..., 0]

@@ -1,0 +1,98 @@
+"""Forward dynamics: the inertia matrix two ways, inverse after forward, and energy in free motion."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from servosizer.drives import DriveParameters
+from servosizer.forward import bias_torques, forward_dynamics, inertia_matrix
+
+from .conftest import random_states
+from .energy import energy_and_rate
+
+
+def test_inertia_matrix_two_ways_symmetric_positive_definite(machine):
+    q = random_states(machine, 300, seed=21)
+    for coordinates in ("actuator", "motor"):
+        jacobian = inertia_matrix(machine, q, coordinates=coordinates, method="jacobian")
+        orin_walker = inertia_matrix(machine, q, coordinates=coordinates, method="orin_walker")
+        scale = np.abs(jacobian).max(axis=(1, 2))[:, None, None]
+        assert np.abs(jacobian - orin_walker).max() <= 1e-10 * scale.max()
+        assert (np.abs(jacobian - orin_walker) <= 1e-10 * scale).all()
+        assert (np.abs(jacobian - jacobian.transpose(0, 2, 1)) <= 1e-10 * scale).all()
+        assert (np.linalg.eigvalsh(0.5 * (jacobian + jacobian.transpose(0, 2, 1)))[:, 0] > 0).all()
+
+
+def test_inertia_matrix_payload_and_rotor_enter(machine):
+    q = random_states(machine, 5, seed=2)
+    empty = inertia_matrix(machine, q, payload_kg=0.0)
+    loaded = inertia_matrix(machine, q, payload_kg=10.0)
+    assert (np.linalg.eigvalsh(loaded - empty)[:, -1] > 0).all()
+    drive = DriveParameters.from_model(machine.model)
+    heavier = drive.with_(rotor_inertia_kg_m2=tuple(np.array(drive.rotor_inertia_kg_m2) + 1e-4))
+    motor = inertia_matrix(machine, q, coordinates="motor", drive=drive)
+    motor_heavier = inertia_matrix(machine, q, coordinates="motor", drive=heavier)
+    added = motor_heavier - motor
+    # a wrist rotor adds exactly its axial inertia on its motor's diagonal (its carrier, the outrigger,
+    # stays still when a wrist motor turns); a screw rotor spins with its pivoting cylinder too
+    np.testing.assert_allclose(np.diagonal(added, axis1=1, axis2=2)[:, 3:], 1e-4, rtol=1e-9)
+    np.testing.assert_allclose(np.diagonal(added, axis1=1, axis2=2)[:, :3], 1e-4, rtol=1e-2)
+    assert (np.linalg.eigvalsh(added)[:, 0] > -1e-12).all()
+
+
+def test_inverse_after_forward_returns_the_torques(machine):
+    q = random_states(machine, 200, seed=8)
+    rng = np.random.default_rng(8)
+    qd = rng.uniform(-0.5, 0.5, q.shape)
+    qd[:10] = 0.0  # at rest too: the smooth friction is defined there
+    torque = rng.uniform(-3, 3, q.shape) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
+    options = {"payload_kg": 7.0, "friction_speed_scale_rad_s": 0.5}
+    qdd = forward_dynamics(machine, q, qd, torque, **options)
+    again = machine.motor_torques(q, qd, qdd, check_ranges=False, **options)
+    assert np.abs(again - torque).max() <= 1e-9 * np.abs(torque).max()
+
+
+def test_sign_rule_friction_is_refused(machine):
+    q = random_states(machine, 2, seed=1)
+    with pytest.raises(ValueError, match="smooth rule"):
+        forward_dynamics(machine, q, np.zeros_like(q), np.zeros_like(q), friction_speed_scale_rad_s=0.0)
+    with pytest.raises(ValueError, match="not finite"):
+        forward_dynamics(machine, q, np.zeros_like(q), np.full_like(q, np.nan))
+
+
+def _free_motion(machine, q0, qd0, duration_s, gravity_compensated: bool):
+    """Integrate with no friction and no control (or only the torque that cancels gravity)."""
+    options = {"payload_kg": 10.0, "friction": False}
+
+    def rhs(_t, y):
+        q, qd = y[:6][None, :], y[6:][None, :]
+        torque = bias_torques(machine, q, np.zeros_like(q), check=False, **options) if gravity_compensated else 0.0
+        qdd = forward_dynamics(machine, q, qd, np.zeros((1, 6)) + torque, check=False, **options)[0]
+        return np.concatenate([y[6:], qdd])
+
+    t = np.linspace(0.0, duration_s, 41)
+    solution = solve_ivp(
+        rhs, (0.0, duration_s), np.concatenate([q0, qd0]), method="DOP853", t_eval=t, rtol=1e-11, atol=1e-12
+    )
+    assert solution.success
+    q, qd = solution.y[:6].T, solution.y[6:].T
+    qdd = np.array([rhs(0.0, y)[6:] for y in solution.y.T])
+    return q, qd, qdd
+
+
+def test_energy_is_conserved_in_free_motion(machine):
+    q0 = machine.random_states(1, seed=5)[0]
+    qd0 = np.array([0.02, -0.03, 0.025, 0.6, -0.4, 0.9])
+    # gravity cancelled by the motors (the torque that holds the machine at rest): kinetic energy only
+    q, qd, qdd = _free_motion(machine, q0, qd0, 2.0, gravity_compensated=True)
+    kinetic, _ = energy_and_rate(machine, q, qd, qdd, 10.0, gravity=False)
+    assert np.ptp(kinetic) <= 1e-8 * kinetic[0]
+    assert np.ptp(q[:, 5]) > 0.5  # it really moved
+    # under gravity, unpowered: kinetic plus potential energy
+    q, qd, qdd = _free_motion(machine, q0, qd0, 0.25, gravity_compensated=False)
+    energy, _ = energy_and_rate(machine, q, qd, qdd, 10.0)
+    kinetic0, _ = energy_and_rate(machine, q[:1], qd[:1], qdd[:1], 10.0, gravity=False)
+    assert np.ptp(energy) <= 1e-8 * max(kinetic0[0], np.ptp(energy_and_rate(machine, q, 0 * qd, qdd, 10.0)[0]))
+    assert np.linalg.norm(q[-1, :3] - q[0, :3]) > 1e-3  # it fell
