@@ -82,13 +82,13 @@ def _chromium() -> str | None:
     return shutil.which("chromium") or shutil.which("chromium-browser")
 
 
-def test_report_renders_in_headless_chromium(report, tmp_path):
+def render_in_chromium(page, tmp_path, figures: int) -> None:
+    """Open ``page`` in headless chromium: every figure decodes, no console error, a screenshot is drawn."""
     browser = _chromium()
     if browser is None:
         if os.environ.get("SERVOSIZER_REQUIRE_BROWSER"):
             pytest.fail("chromium is required (SERVOSIZER_REQUIRE_BROWSER is set) but not installed")
         pytest.skip("chromium not installed (CI installs it and sets SERVOSIZER_REQUIRE_BROWSER)")
-    out, _ = report
     command = [
         browser,
         *CHROMIUM_FLAGS,
@@ -97,15 +97,15 @@ def test_report_renders_in_headless_chromium(report, tmp_path):
         "--enable-logging=stderr",
         "--v=0",
         "--dump-dom",
-        (out / "report.html").as_uri(),
+        page.as_uri(),
     ]
     done = subprocess.run(command, capture_output=True, text=True, timeout=120, check=False)
     assert done.returncode == 0, done.stderr[-2000:]
     dom = done.stdout
     assert 'data-figures="ok"' in dom, "a figure failed to decode in the browser"
-    assert 'data-figure-count="11"' in dom
+    assert f'data-figure-count="{figures}"' in dom
     assert "Uncaught" not in done.stderr and "Not allowed to load" not in done.stderr
-    screenshot = tmp_path / "report.png"
+    screenshot = tmp_path / "page.png"
     subprocess.run(
         [
             browser,
@@ -113,13 +113,18 @@ def test_report_renders_in_headless_chromium(report, tmp_path):
             f"--user-data-dir={tmp_path / 'profile2'}",
             "--window-size=1280,2000",
             f"--screenshot={screenshot}",
-            (out / "report.html").as_uri(),
+            page.as_uri(),
         ],
         capture_output=True,
         timeout=120,
         check=True,
     )
     assert screenshot.stat().st_size > 10_000
+
+
+def test_report_renders_in_headless_chromium(report, tmp_path):
+    out, _ = report
+    render_in_chromium(out / "report.html", tmp_path, figures=11)
 
 
 def test_bad_catalog_writes_nothing_and_keeps_the_previous_report(report, tmp_path):

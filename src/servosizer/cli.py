@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table as RichTable
 
 from .checks import KinematicsError
+from .drives import DriveParameters
 from .library import StaleCodeError
 from .machine import POSE_NAMES, Q_NAMES, Machine, default_code_dir
 from .model import ModelError, load_model
@@ -378,6 +379,159 @@ def size(
     Console().print(f"report: {target / 'report.html'} (summary.json, samples.csv, figures/ beside it)")
     if not summary["complete"]:
         sys.exit(3)
+
+
+@main.command()
+@model_option
+@code_dir_option
+@click.option(
+    "--task",
+    "task_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Task file (default: the shipped reference task); every task in it is simulated.",
+)
+@click.option(
+    "--controller",
+    type=click.Choice(["computed-torque", "pd-ff", "pd"]),
+    default="computed-torque",
+    show_default=True,
+    help="Computed torque, PD with inverse-dynamics feed-forward, or PD alone.",
+)
+@click.option("--bandwidth-hz", default=10.0, show_default=True, type=float, help="Closed-loop bandwidth.")
+@click.option("--damping", default=1.0, show_default=True, type=float, help="Closed-loop damping ratio.")
+@click.option(
+    "--catalog",
+    "catalog_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Motor catalog (default: the shipped one).",
+)
+@click.option(
+    "--motors",
+    default=None,
+    help="Six catalog motor names M1,...,M6 (default: the motors `size` chooses for these tasks).",
+)
+@click.option(
+    "--friction-speed-scale",
+    default=0.5,
+    show_default=True,
+    type=float,
+    help="v of the smooth friction Mt0 w / sqrt(w^2 + v^2) (rad/s); 0 switches friction off.",
+)
+@click.option(
+    "--method",
+    type=click.Choice(["Radau", "BDF", "LSODA", "DOP853", "RK45"]),
+    default="Radau",
+    show_default=True,
+    help="scipy integrator.",
+)
+@click.option("--rtol", default=1e-8, show_default=True, type=float, help="Integrator relative tolerance.")
+@click.option(
+    "--out",
+    "out_dir",
+    type=click.Path(file_okay=False),
+    default="servosizer-simulation",
+    show_default=True,
+    help="Report directory (replaced as a whole when the run succeeds).",
+)
+def simulate(
+    model_path: str | None,
+    code_dir: str | None,
+    task_path: str | None,
+    controller: str,
+    bandwidth_hz: float,
+    damping: float,
+    catalog_path: str | None,
+    motors: str | None,
+    friction_speed_scale: float,
+    method: str,
+    rtol: float,
+    out_dir: str,
+) -> None:
+    """Simulate the machine tracking the tasks under a controller, torques saturated by the motors.
+
+    Writes report.html, figures/, summary.json (peak and RMS TCP tracking error in m, peak motor
+    torques, saturation time per motor) and samples.csv.
+    """
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from .report.bundle import simulation_files, write_directory_atomically
+    from .simulation.controllers import Gains
+    from .simulation.simulate import IntegratorSettings, SimulationError
+    from .simulation.simulate import simulate as run_simulation
+    from .sizing.catalog import CatalogError, load_catalog
+    from .sizing.selection import SizingError, select_motors, transmission_inertia
+    from .sizing.tasks import TaskError, load_tasks, task_motions
+
+    machine = _load_machine(model_path, code_dir)
+    console = Console(stderr=True)
+    try:
+        gains = Gains(bandwidth_hz, damping)
+        settings = IntegratorSettings(method=method, rtol=rtol)
+        catalog = load_catalog(catalog_path)
+        task_file = load_tasks(task_path)
+        with Progress(
+            SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console, transient=True
+        ) as progress:
+            step = progress.add_task("sampling the tasks")
+            tasks = task_motions(machine, task_file)
+            if motors is None:
+                progress.update(step, description="choosing the motors (servosizer size)")
+                sizing = select_motors(machine, tasks, catalog)
+                if not sizing.complete:
+                    fail("no catalog motor passes on some axis; name the motors with --motors")
+                chosen = [s.chosen.motor for s in sizing.selections]
+                motors_from = f"chosen by the sizing of these tasks against {catalog.source}"
+            else:
+                names = [name.strip() for name in motors.split(",")]
+                if len(names) != 6:
+                    raise ValueError(f"--motors takes six names M1,...,M6, got {len(names)}: {motors!r}")
+                try:
+                    chosen = [catalog[name] for name in names]
+                except KeyError as error:
+                    raise ValueError(f"--motors: {error.args[0]}") from None
+                motors_from = f"given on the command line, from {catalog.source}"
+            drive = DriveParameters.from_model(machine.model)
+            rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in chosen])
+            drive = drive.with_(rotor_inertia_kg_m2=tuple(rotors))
+            results = []
+            for task in tasks:
+                progress.update(step, description=f"simulating {task.name} ({task.duration_s:.2f} s)")
+                results.append(
+                    run_simulation(
+                        machine,
+                        task,
+                        chosen,
+                        controller=controller,
+                        gains=gains,
+                        drive=drive,
+                        friction=friction_speed_scale > 0,
+                        friction_speed_scale_rad_s=friction_speed_scale if friction_speed_scale > 0 else 0.5,
+                        integrator=settings,
+                    )
+                )
+            progress.update(step, description="drawing figures")
+            sources = {"model": model_path or machine.model.source, "tasks": task_file.source, "motors": motors_from}
+            files, summary = simulation_files(results, machine, sources)
+            target = write_directory_atomically(out_dir, files)
+    except (CatalogError, TaskError, SizingError, SimulationError, ValueError) as error:
+        fail(str(error))
+        return
+    out = Console()
+    table = RichTable(title=f"simulation: {controller}, {bandwidth_hz:g} Hz", title_justify="left")
+    for column in ("task", "TCP err peak mm", "TCP err RMS mm", "saturated s (M1..M6)", "sim s / wall s"):
+        table.add_column(column, justify="left" if column == "task" else "right")
+    for record in summary["tasks"]:
+        table.add_row(
+            record["task"],
+            f"{1e3 * record['tcp_error_peak_m']:.3g}",
+            f"{1e3 * record['tcp_error_rms_m']:.3g}",
+            " ".join(f"{m['saturation_time_s']:.2f}" for m in record["motors"].values()),
+            f"{record['simulated_s_per_wall_s']:.2f}",
+        )
+    out.print(table)
+    out.print(f"report: {target / 'report.html'} (summary.json, samples.csv, figures/ beside it)")
 
 
 def _print_summary(console: Console, summary: dict) -> None:

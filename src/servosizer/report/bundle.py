@@ -17,9 +17,12 @@ from typing import Any
 import matplotlib.pyplot as plt
 
 from ..machine import Machine
+from ..simulation.simulate import SimulationResult
 from ..sizing.selection import AXES, Sizing
 from . import drawing, figures
-from .html import png_bytes, render_report
+from .html import png_bytes, render, render_report
+from .simulation_figures import torque_figure, tracking_figure
+from .simulation_summary import simulation_csv, simulation_summary
 from .summary import Sources, samples_csv, summary_dict
 
 
@@ -33,18 +36,43 @@ def report_files(
     for index, dynamics in enumerate(sizing.dynamics):
         pictures[f"drawing_{index}"] = lambda task=dynamics.task: drawing.drawing_figure(machine, task)
         pictures[f"history_{index}"] = lambda index=index: figures.time_history_figure(sizing, index)
-    figures_png: dict[str, bytes] = {}
-    for name, make in pictures.items():
-        if on_figure is not None:
-            on_figure(name)
-        figure = make()
-        figures_png[name] = png_bytes(figure)
-        plt.close(figure)
+    figures_png = _render_figures(pictures, on_figure)
     summary = summary_dict(sizing, machine, sources)
     files = {f"figures/{name}.png": data for name, data in figures_png.items()}
     files["report.html"] = render_report(sizing, summary, figures_png).encode()
     files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode()
     files["samples.csv"] = samples_csv(sizing).encode()
+    return files, summary
+
+
+def _render_figures(pictures: dict[str, Any], on_figure: Callable[[str], None] | None) -> dict[str, bytes]:
+    out: dict[str, bytes] = {}
+    for name, make in pictures.items():
+        if on_figure is not None:
+            on_figure(name)
+        figure = make()
+        out[name] = png_bytes(figure)
+        plt.close(figure)
+    return out
+
+
+def simulation_files(
+    results: list[SimulationResult],
+    machine: Machine,
+    sources: dict[str, str],
+    on_figure: Callable[[str], None] | None = None,
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """Every file of a simulation report, by relative path, and the summary."""
+    pictures: dict[str, Any] = {}
+    for index, result in enumerate(results):
+        pictures[f"tracking_{index}"] = lambda r=result: tracking_figure(r)
+        pictures[f"torques_{index}"] = lambda r=result: torque_figure(r)
+    figures_png = _render_figures(pictures, on_figure)
+    summary = simulation_summary(results, machine, sources)
+    files = {f"figures/{name}.png": data for name, data in figures_png.items()}
+    files["report.html"] = render("simulation.html.j2", figures_png, summary=summary).encode()
+    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode()
+    files["samples.csv"] = simulation_csv(results).encode()
     return files, summary
 
 

@@ -55,8 +55,8 @@ def candidate_rows(sizing: Sizing) -> dict[str, list[dict[str, Any]]]:
     return out
 
 
-def render_report(sizing: Sizing, summary: dict[str, Any], figures_png: dict[str, bytes]) -> str:
-    """The report as one HTML string."""
+def render(template_name: str, figures_png: dict[str, bytes], **context: Any) -> str:
+    """A template of ``templates/`` rendered with the figures embedded as base64 PNG."""
     environment = Environment(
         loader=PackageLoader("servosizer.report", "templates"),
         autoescape=select_autoescape(["html", "j2"]),
@@ -64,10 +64,16 @@ def render_report(sizing: Sizing, summary: dict[str, Any], figures_png: dict[str
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    template = environment.get_template("report.html.j2")
-    return template.render(
+    figures = {name: base64.b64encode(data).decode("ascii") for name, data in figures_png.items()}
+    return environment.get_template(template_name).render(figures=figures, **context)
+
+
+def render_report(sizing: Sizing, summary: dict[str, Any], figures_png: dict[str, bytes]) -> str:
+    """The sizing report as one HTML string."""
+    return render(
+        "report.html.j2",
+        figures_png,
         summary=summary,
-        figures={name: base64.b64encode(data).decode("ascii") for name, data in figures_png.items()},
         titles=CHECK_TITLES,
         short=CHECK_SHORT,
         checks=CHECKS,

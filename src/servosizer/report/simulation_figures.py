@@ -1,0 +1,86 @@
+"""Figures of a closed-loop simulation: tracking errors, motor torques against their limits, speeds."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..names import Q_NAMES
+from ..simulation.simulate import SimulationResult
+
+UNITS = ("m", "m", "m", "rad", "rad", "rad")
+
+
+def tracking_figure(result: SimulationResult) -> Figure:
+    """TCP position and orientation error, and each coordinate's error, against time."""
+    fig, axes = plt.subplots(4, 2, figsize=(11, 9.5), sharex=True)
+    t = result.t
+    top = axes[0]
+    top[0].plot(t, result.tcp_error_m * 1e3, color="tab:blue")
+    top[0].set_ylabel("TCP position error [mm]")
+    top[1].plot(t, np.degrees(result.orientation_error_rad), color="tab:purple")
+    top[1].set_ylabel("TCP orientation error [deg]")
+    error = result.q_ref - result.q
+    for k, name in enumerate(Q_NAMES):
+        ax = axes[1 + k // 2][k % 2]
+        scale, unit = (1e3, "mm") if UNITS[k] == "m" else (180.0 / np.pi, "deg")
+        ax.plot(t, error[:, k] * scale, color="tab:green")
+        ax.set_ylabel(f"{name} error [{unit}]")
+    for ax in axes.flat:
+        ax.grid(True, alpha=0.3)
+        ax.axhline(0.0, color="0.7", lw=0.6)
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    axes[-1][0].set_xlabel("time t [s]")
+    axes[-1][1].set_xlabel("time t [s]")
+    fig.suptitle(
+        f"{result.task.name}: tracking error (reference − simulated) under {result.controller['controller']}",
+        fontsize=11,
+    )
+    fig.tight_layout()
+    return fig
+
+
+def torque_figure(result: SimulationResult) -> Figure:
+    """Motor torques (commanded and applied) within the motors' peak envelopes, and motor speeds."""
+    fig, axes = plt.subplots(6, 2, figsize=(11, 12), sharex=True)
+    t = result.t
+    saturated = result.saturated
+    for k in range(6):
+        ax_torque, ax_speed = axes[k]
+        ax_torque.plot(t, result.torque_command_nm[:, k], color="tab:orange", lw=1.0, label="commanded")
+        ax_torque.plot(t, result.torque_nm[:, k], color="tab:blue", lw=1.2, label="applied")
+        ax_torque.plot(t, result.torque_limit_nm[:, k], "--", color="0.4", lw=0.8, label="peak at the speed")
+        ax_torque.plot(t, -result.torque_limit_nm[:, k], "--", color="0.4", lw=0.8)
+        if saturated[:, k].any():
+            ax_torque.fill_between(
+                t,
+                0,
+                1,
+                where=saturated[:, k],
+                color="tab:red",
+                alpha=0.15,
+                transform=ax_torque.get_xaxis_transform(),
+                label="saturated",
+            )
+        peak = max(np.abs(result.torque_nm[:, k]).max(), 1e-6)
+        ax_torque.set_ylim(-1.4 * peak, 1.4 * peak)
+        ax_torque.set_ylabel(f"M{k + 1} [N·m]\n({result.motors[k]})", fontsize=9)
+        ax_speed.plot(t, result.motor_speed_rad_s[:, k], color="tab:green", lw=1.2)
+        ax_speed.set_ylabel(f"ω{k + 1} [rad/s]", fontsize=9)
+        for ax in (ax_torque, ax_speed):
+            ax.grid(True, alpha=0.3)
+            ax.axhline(0.0, color="0.7", lw=0.6)
+        if k == 0:
+            ax_torque.legend(fontsize=7, loc="upper right")
+            ax_torque.set_title("motor torque", fontsize=10)
+            ax_speed.set_title("motor speed", fontsize=10)
+    axes[-1][0].set_xlabel("time t [s]")
+    axes[-1][1].set_xlabel("time t [s]")
+    fig.suptitle(f"{result.task.name}: motor torques and speeds under {result.controller['controller']}", fontsize=11)
+    fig.tight_layout()
+    return fig

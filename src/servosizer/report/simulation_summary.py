@@ -1,0 +1,93 @@
+"""The machine-readable results of a simulation: summary.json content and the table of every sample."""
+
+from __future__ import annotations
+
+import io
+from typing import Any
+
+import numpy as np
+
+from .. import __version__
+from ..machine import Machine
+from ..names import Q_NAMES
+from ..simulation.simulate import SimulationResult, rms
+
+
+def simulation_record(result: SimulationResult) -> dict[str, Any]:
+    """One task's figures: tracking errors, motor torques, saturation time, integrator statistics."""
+    t = result.t
+    error = result.q_ref - result.q
+    duration = float(t[-1] - t[0])
+    saturation = result.saturation_time_s()
+    return {
+        "task": result.task.name,
+        "duration_s": duration,
+        "samples": int(t.size),
+        "tcp_error_peak_m": float(result.tcp_error_m.max()),
+        "tcp_error_rms_m": rms(result.tcp_error_m, t),
+        "orientation_error_peak_rad": float(result.orientation_error_rad.max()),
+        "coordinate_error_peak": {name: float(np.abs(error[:, k]).max()) for k, name in enumerate(Q_NAMES)},
+        "motors": {
+            f"M{k + 1}": {
+                "motor": result.motors[k],
+                "peak_torque_nm": float(np.abs(result.torque_nm[:, k]).max()),
+                "rms_torque_nm": rms(result.torque_nm[:, k], t),
+                "peak_speed_rad_s": float(np.abs(result.motor_speed_rad_s[:, k]).max()),
+                "saturation_time_s": float(saturation[k]),
+            }
+            for k in range(6)
+        },
+        "wall_time_s": result.wall_time_s,
+        "simulated_s_per_wall_s": duration / result.wall_time_s if result.wall_time_s > 0 else None,
+        "integrator": result.integrator,
+    }
+
+
+def simulation_summary(results: list[SimulationResult], machine: Machine, sources: dict[str, str]) -> dict[str, Any]:
+    return {
+        "servosizer_version": __version__,
+        "model": {"name": machine.model.name, "source": sources["model"], "sha256": machine.model.hash},
+        "task_file": sources["tasks"],
+        "motors_from": sources["motors"],
+        "controller": results[0].controller,
+        "tasks": [simulation_record(r) for r in results],
+    }
+
+
+SIMULATION_COLUMNS = (
+    "task",
+    "t_s",
+    *(f"q_{n}" for n in Q_NAMES),
+    *(f"qd_{n}" for n in Q_NAMES),
+    *(f"q_ref_{n}" for n in Q_NAMES),
+    "tcp_error_m",
+    "orientation_error_rad",
+    *(f"w{k}_rad_s" for k in range(1, 7)),
+    *(f"M{k}_command_nm" for k in range(1, 7)),
+    *(f"M{k}_nm" for k in range(1, 7)),
+    *(f"M{k}_limit_nm" for k in range(1, 7)),
+)
+
+
+def simulation_csv(results: list[SimulationResult]) -> str:
+    buffer = io.StringIO()
+    buffer.write(",".join(SIMULATION_COLUMNS) + "\n")
+    for r in results:
+        numbers = np.column_stack(
+            [
+                r.t,
+                r.q,
+                r.qd,
+                r.q_ref,
+                r.tcp_error_m,
+                r.orientation_error_rad,
+                r.motor_speed_rad_s,
+                r.torque_command_nm,
+                r.torque_nm,
+                r.torque_limit_nm,
+            ]
+        )
+        name = r.task.name.replace(",", ";")
+        for row in numbers:
+            buffer.write(name + "," + ",".join(repr(float(x)) for x in row) + "\n")
+    return buffer.getvalue()

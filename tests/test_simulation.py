@@ -1,0 +1,115 @@
+"""Closed-loop simulation: computed torque tracks at the integrator's tolerance, PD lags, small motors
+saturate, and ``servosizer simulate`` writes its report."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from servosizer.cli import main
+from servosizer.drives import DriveParameters
+from servosizer.simulation.controllers import Gains
+from servosizer.simulation.simulate import IntegratorSettings, Reference, simulate
+from servosizer.sizing.catalog import load_catalog
+from servosizer.sizing.selection import transmission_inertia
+from servosizer.sizing.tasks import load_tasks, task_motions
+
+from .test_report import render_in_chromium
+
+CHOSEN = ("MI-0500", "MI-0500", "MI-0500", "LI-0100", "LI-0100", "LI-0050")
+
+
+@pytest.fixture(scope="module")
+def trapezoid(machine):
+    return task_motions(machine, load_tasks())[0]
+
+
+def motors_and_drive(machine, names):
+    catalog = load_catalog()
+    motors = [catalog[n] for n in names]
+    rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in motors])
+    drive = DriveParameters.from_model(machine.model).with_(rotor_inertia_kg_m2=tuple(rotors))
+    return motors, drive
+
+
+def test_reference_interpolates_the_task_exactly_at_its_samples(trapezoid):
+    reference = Reference.from_task(trapezoid)
+    for k in (0, 100, 640, trapezoid.t.size - 1):
+        q, qd, qdd = reference(trapezoid.t[k])
+        np.testing.assert_allclose(q, trapezoid.q[k], atol=1e-12)
+        np.testing.assert_allclose(qd, trapezoid.qd[k], atol=1e-12)
+        np.testing.assert_allclose(qdd, trapezoid.qdd[k], atol=1e-7)
+
+
+def test_computed_torque_tracks_at_the_integrator_tolerance(machine, trapezoid):
+    motors, drive = motors_and_drive(machine, CHOSEN)
+    errors = []
+    for rtol in (1e-6, 1e-9):
+        settings = IntegratorSettings(rtol=rtol, atol_m=rtol * 1e-2, atol_rate=rtol)
+        result = simulate(machine, trapezoid, motors, controller="computed-torque", drive=drive, integrator=settings)
+        assert not result.saturated.any()
+        errors.append(result.tcp_error_m.max())
+    assert errors[1] < 1e-8  # m, over a 1.18 m move at 1.2 m/s
+    assert errors[1] < 0.05 * errors[0]  # it is the integrator's error: it falls with the tolerance
+
+
+def test_pd_alone_shows_the_expected_lag(machine, trapezoid):
+    """Without feed-forward, each motor lags by the torque its motion needs over its stiffness,
+    e = tau / Kp (quasi-static, Kp = J w^2): the error falls as 1 / bandwidth^2."""
+    motors, drive = motors_and_drive(machine, CHOSEN)
+    peaks = []
+    for bandwidth in (10.0, 20.0):
+        result = simulate(machine, trapezoid, motors, controller="pd", drive=drive, gains=Gains(bandwidth_hz=bandwidth))
+        peaks.append(result.tcp_error_m.max())
+    assert peaks[0] > 1e-3  # m: millimetres, where computed torque is at 1e-9
+    assert 3.5 < peaks[0] / peaks[1] < 4.5
+    reference = Reference.from_task(trapezoid)
+    qdd_ref = np.array([reference(t)[2] for t in result.t])
+    needed = machine.motor_torques(
+        result.q_ref, result.qd_ref, qdd_ref, drive=drive, friction_speed_scale_rad_s=0.5, check=False
+    )
+    predicted = needed / np.array(result.controller["kp_nm_per_rad"])
+    lag = (result.q_ref - result.q) @ np.linalg.inv(drive.actuator_from_motor()).T
+    for k in (1, 2, 4, 5):  # the axes that carry a load all along
+        assert np.linalg.norm(lag[:, k] - predicted[:, k]) < 0.25 * np.linalg.norm(predicted[:, k])
+    # feed-forward of the exact model removes the lag
+    ff = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive)
+    assert ff.tcp_error_m.max() < 1e-3 * peaks[0]
+
+
+def test_a_too_small_motor_saturates(machine, trapezoid):
+    small = ("LI-0050", *CHOSEN[1:])
+    motors, drive = motors_and_drive(machine, small)
+    result = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive)
+    saturation = result.saturation_time_s()
+    assert saturation[0] > 0.1
+    assert (saturation[1:] == 0).all()
+    assert (np.abs(result.torque_nm) <= result.torque_limit_nm * (1 + 1e-12)).all()
+    assert result.tcp_error_m.max() > 1e-2
+
+
+def test_simulate_command_writes_its_report(tmp_path):
+    out = tmp_path / "simulation"
+    result = CliRunner().invoke(main, ["simulate", "--out", str(out), "--controller", "computed-torque"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads((out / "summary.json").read_text())
+    assert [t["task"] for t in summary["tasks"]] == ["trapezoidal", "triangular"]
+    for record in summary["tasks"]:
+        assert 0 <= record["tcp_error_peak_m"] < 1e-6
+        assert record["tcp_error_rms_m"] <= record["tcp_error_peak_m"]
+        assert set(record["motors"]) == {f"M{k}" for k in range(1, 7)}
+        assert all(m["saturation_time_s"] == 0.0 for m in record["motors"].values())
+        assert record["simulated_s_per_wall_s"] > 0
+    assert len((out / "samples.csv").read_text().splitlines()) == 1 + sum(t["samples"] for t in summary["tasks"])
+    render_in_chromium(out / "report.html", tmp_path, figures=4)
+
+
+def test_bad_simulation_input(tmp_path):
+    result = CliRunner().invoke(main, ["simulate", "--motors", "LI-0050,NOPE", "--out", str(tmp_path / "x")])
+    assert result.exit_code == 1 and "six names" in result.output
+    result = CliRunner().invoke(main, ["simulate", "--bandwidth-hz", "-1", "--out", str(tmp_path / "x")])
+    assert result.exit_code == 1 and "bandwidth" in result.output
+    assert not (tmp_path / "x").exists()
