@@ -76,7 +76,7 @@ GROUPS = {
 
 
 def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str | None) -> dict:
-    console = Console()
+    console = Console(width=250)
     console.print(f"preparing {samples:,} random workspace states …")
     q, qd, qdd = workspace_states(machine, samples)
     drive, friction = machine.drive_inputs(samples)
@@ -114,7 +114,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
             totals["c_2core_ns"] += timed(2, args)
             totals["c_1core_rowmajor_in_ns"] += timed(1, rows)
             totals["casadi_c_per_sample_ns"] += timed(1, args, scalar=True)
-            if spec.jacobian is None and numpy_ns is not None:
+            if spec.jacobian is None and spec.solve is None and numpy_ns is not None:
                 evaluate = numpy_function(spec)
                 numpy_ns += best_time(lambda e=evaluate, a=rows: e(*a), 1) / samples * 1e9
             else:
@@ -146,7 +146,83 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     for group, row in figures.items():
         table.add_row(group, *["n/a" if row[c] is None else f"{row[c]:.3g}" for c in columns])
     console.print(table)
+    forward = forward_benchmark(machine, q, qd, repeats, console)
     if json_path:
-        summary = {"samples": samples, "cpu_ghz": ghz, "copy_bandwidth_gb_s": bandwidth, "figures": figures}
+        summary = {
+            "samples": samples,
+            "cpu_ghz": ghz,
+            "copy_bandwidth_gb_s": bandwidth,
+            "figures": figures,
+            "forward_dynamics": forward,
+        }
         Path(json_path).write_text(json.dumps(summary, indent=2) + "\n")
     return figures
+
+
+def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: int, console: Console) -> dict:
+    """Forward dynamics ns/sample (Jacobian route, 1 and 2 cores, and the Orin-Walker route), and
+    simulated seconds per wall second of the reference task under each controller."""
+    from servosizer.forward import forward_dynamics, inertia_and_bias, torque_inertia_orin_walker
+    from servosizer.simulation.simulate import simulate
+    from servosizer.sizing.catalog import load_catalog
+    from servosizer.sizing.selection import select_motors
+    from servosizer.sizing.tasks import load_tasks, task_motions
+
+    samples = q.shape[0]
+    console.print("timing forward dynamics …")
+    torque = np.random.default_rng(3).uniform(-2, 2, q.shape)
+    options = {"payload_kg": 10.0, "friction_speed_scale_rad_s": 0.5, "check": False}
+    out: dict[str, object] = {}
+    for threads in (1, 2):
+
+        def kernel(t=threads):
+            machine.motor_torque_jacobians(
+                q,
+                qd,
+                np.zeros_like(q),
+                check=False,
+                check_ranges=False,
+                threads=t,
+                payload_kg=10.0,
+                friction_speed_scale_rad_s=0.5,
+            )
+
+        out[f"inertia_and_bias_kernel_{threads}core_ns"] = best_time(kernel, repeats) / samples * 1e9
+    a, b = inertia_and_bias(machine, q, qd, **options)
+    out["batched_solve_ns"] = best_time(lambda: np.linalg.solve(a, (torque - b)[..., None]), repeats) / samples * 1e9
+    out["forward_dynamics_ns"] = (
+        best_time(lambda: forward_dynamics(machine, q, qd, torque, **options), repeats) / samples * 1e9
+    )
+    out["orin_walker_inertia_ns"] = (
+        best_time(lambda: torque_inertia_orin_walker(machine, q, payload_kg=10.0, check=False), repeats) / samples * 1e9
+    )
+    console.print("simulating the reference task …")
+    tasks = task_motions(machine, load_tasks())
+    sizing = select_motors(machine, tasks, load_catalog())
+    motors = [s.chosen.motor for s in sizing.selections]
+    simulation: dict[str, float] = {}
+    for controller in ("computed-torque", "pd-ff", "pd"):
+        result = simulate(machine, tasks[0], motors, controller=controller, drive=sizing.drive)
+        simulation[controller] = tasks[0].duration_s / result.wall_time_s
+    out["simulated_s_per_wall_s"] = simulation
+    table = Table(title=f"forward dynamics, N = {samples:,}: ns per sample (best of {repeats})")
+    for column in ("A and b kernel, 1 core", "2 cores", "batched solve", "forward dynamics (2 cores)", "Orin-Walker A"):
+        table.add_column(column, justify="right")
+    table.add_row(
+        *(
+            f"{out[k]:.0f}"
+            for k in (
+                "inertia_and_bias_kernel_1core_ns",
+                "inertia_and_bias_kernel_2core_ns",
+                "batched_solve_ns",
+                "forward_dynamics_ns",
+                "orin_walker_inertia_ns",
+            )
+        )
+    )
+    console.print(table)
+    console.print(
+        "simulated s per wall s, reference task (trapezoidal, Radau, rtol 1e-8): "
+        + ", ".join(f"{k} {v:.2f}" for k, v in simulation.items())
+    )
+    return out

@@ -76,7 +76,9 @@ def function_specs(model: Model) -> list[FunctionSpec]:
 
 def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
     return [
-        chain_function(spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs], spec.jacobian)
+        chain_function(
+            spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs], spec.jacobian, spec.solve
+        )
         for spec in specs
     ]
 

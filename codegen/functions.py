@@ -28,6 +28,10 @@ class FunctionSpec:
 
     ``jacobian = (k, blocks)`` appends, after the outputs, the Jacobian of the first ``k``
     outputs with respect to the named input blocks (CasADi's AD), row-major.
+
+    ``solve = (unknown, symbols, rhs)``: the outputs are expressions affine in the ``symbols`` of
+    a block ``unknown`` that is not an input; the function returns the solution x of
+    outputs(x) = input block ``rhs`` (forward dynamics: tau(qdd) = torque).
     """
 
     name: str
@@ -36,8 +40,12 @@ class FunctionSpec:
     inputs: list[tuple[str, list[sp.Symbol]]]
     outputs: list[tuple[str, sp.Expr]] = field(default_factory=list)
     jacobian: tuple[int, tuple[str, ...]] | None = None
+    solve: tuple[str, list[sp.Symbol], str] | None = None
+    output_labels: list[str] | None = None  # names of a solve's results (the outputs name the equations)
 
     def output_names(self) -> list[str]:
+        if self.output_labels is not None:
+            return list(self.output_labels)
         names = [name for name, _ in self.outputs]
         if self.jacobian is None:
             return names
@@ -199,6 +207,20 @@ def dynamics_functions(model: Model) -> list[FunctionSpec]:
                 for i, torque in enumerate(dyn.motor_torques):
                     jac.add(f"M{i + 1}", torque)
                 specs.append(jac)
+            torque_block = [sp.Symbol(f"torque_M{i + 1}") for i in range(6)]
+            forward_blocks = [(b, s) if b != "qdd" else ("torque", torque_block) for b, s in blocks]
+            forward = FunctionSpec(
+                "forward_dynamics",
+                "(q, qd, motor torques, drive, friction) -> qdd solving A(q) qdd + b(q, qd) = torque "
+                "(friction off or smooth; the sign rule depends on qdd at rest)",
+                dyn.chain,
+                forward_blocks,
+                solve=("qdd", list(dyn.kinematics.qdd), "torque"),
+                output_labels=[f"qdd_{n}" for n in Q_NAMES],
+            )
+            for i, torque in enumerate(dyn.motor_torques):
+                forward.add(f"M{i + 1}", torque)
+            specs.append(forward)
     return specs
 
 

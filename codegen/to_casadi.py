@@ -153,14 +153,26 @@ def chain_function(
     inputs: Sequence[tuple[str, Sequence[sp.Symbol]]],
     outputs: Sequence[sp.Expr],
     jacobian: tuple[int, Sequence[str]] | None = None,
+    solve: tuple[str, Sequence[sp.Symbol], str] | None = None,
 ) -> ca.Function:
     """An SX function of the chain's input blocks returning the outputs as one column.
 
     With ``jacobian = (k, blocks)``, the Jacobian of the first ``k`` outputs with respect to
     the named input blocks is appended, row-major (output by output), by CasADi's AD.
+    With ``solve = (unknown, symbols, rhs)``, the outputs are affine in the unknown block's
+    symbols (not an input) and the function returns x solving outputs(x) = rhs:
+    A = d outputs / dx by AD, b = outputs(0), x = A \\ (rhs - b) by CasADi's symbolic QR.
     """
-    sx_inputs, out = chain_to_sx(chain, inputs, outputs)
     names = [block for block, _ in inputs]
+    if solve is not None:
+        unknown, symbols, rhs_block = solve
+        sx_all, out = chain_to_sx(chain, [*inputs, (unknown, symbols)], outputs)
+        sx_inputs, x = sx_all[:-1], sx_all[-1]
+        a = ca.jacobian(out, x)
+        b = ca.substitute(out, x, ca.SX.zeros(x.sparsity()))
+        solution = ca.densify(ca.solve(ca.densify(a), sx_inputs[names.index(rhs_block)] - b))
+        return ca.Function(name, sx_inputs, [ca.cse(solution)], names, ["out"])
+    sx_inputs, out = chain_to_sx(chain, inputs, outputs)
     if jacobian is not None:
         count, blocks = jacobian
         wrt = ca.vertcat(*[sx_inputs[names.index(b)] for b in blocks])

@@ -35,4 +35,6 @@ def function_inputs(machine: Machine, n: int, seed: int) -> dict[str, tuple[np.n
     }
     for suffix in ("q", "rates", "drive"):
         inputs[f"motor_torques_jacobian_{suffix}"] = (q, qd, qdd, np.asarray(smooth_drive), smooth)
+    torque = rng.uniform(-2, 2, (n, 6)) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
+    inputs["forward_dynamics"] = (q, qd, torque, np.asarray(smooth_drive), smooth)
     return inputs

@@ -93,6 +93,8 @@ def test_compiled_c_equals_the_sympy_expressions(machine: Machine, specs) -> Non
     are checked against finite differences in the dynamics tests; here their torques are compared.
     """
     for name, args in function_inputs(machine, 300, seed=21).items():
+        if specs[name].solve is not None:
+            continue  # its outputs solve equations: see test_forward_dynamics_solves_the_sympy_torques
         compiled = machine.function(name)(*args)[:, : len(specs[name].outputs)]
         reference = numpy_function(specs[name])(*args)
         assert compiled.shape == reference.shape
@@ -101,6 +103,14 @@ def test_compiled_c_equals_the_sympy_expressions(machine: Machine, specs) -> Non
         scale = np.maximum(1.0, np.abs(reference).max(axis=0))
         worst = np.max(np.abs(compiled - reference) / scale)
         assert worst <= 1e-12, (name, worst)
+
+
+def test_forward_dynamics_solves_the_sympy_torques(machine: Machine, specs) -> None:
+    """The compiled forward dynamics returns qdd whose SymPy torques (NumPy-evaluated) are the input."""
+    q, qd, torque, drive, friction = function_inputs(machine, 300, seed=4)["forward_dynamics"]
+    qdd = machine.function("forward_dynamics")(q, qd, torque, drive, friction)
+    again = numpy_function(specs["motor_torques"])(q, qd, qdd, drive, friction)
+    assert np.abs(again - torque).max() <= 1e-10 * np.abs(torque).max()
 
 
 def test_stale_code_is_refused_with_a_regeneration_hint(tmp_path: Path) -> None:

@@ -54,11 +54,26 @@ def test_inverse_after_forward_returns_the_torques(machine):
     assert np.abs(again - torque).max() <= 1e-9 * np.abs(torque).max()
 
 
+def test_compiled_forward_dynamics_equals_the_solved_jacobian(machine):
+    from servosizer.forward import inertia_and_bias
+
+    q = random_states(machine, 300, seed=9)
+    rng = np.random.default_rng(9)
+    qd = rng.uniform(-1, 1, q.shape)
+    torque = rng.uniform(-2, 2, q.shape) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
+    for options in ({"friction": False}, {"friction_speed_scale_rad_s": 0.3, "payload_kg": 4.0}):
+        compiled = forward_dynamics(machine, q, qd, torque, **options)
+        a, b = inertia_and_bias(machine, q, qd, **options)
+        solved = np.linalg.solve(a, (torque - b)[..., None])[..., 0]
+        scale = np.abs(solved).max(axis=1, keepdims=True)
+        assert (np.abs(compiled - solved) <= 1e-10 * scale).all()
+
+
 def test_sign_rule_friction_is_refused(machine):
     q = random_states(machine, 2, seed=1)
     with pytest.raises(ValueError, match="smooth rule"):
         forward_dynamics(machine, q, np.zeros_like(q), np.zeros_like(q), friction_speed_scale_rad_s=0.0)
-    with pytest.raises(ValueError, match="not finite"):
+    with pytest.raises(ValueError, match="sample 0: input M1 of torque is nan"):
         forward_dynamics(machine, q, np.zeros_like(q), np.full_like(q, np.nan))
 
 

@@ -17,8 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import checks
 from .drives import DriveParameters
 from .machine import Machine
+from .names import Q_NAMES
 
 COORDINATES = ("motor_torque", "actuator", "motor")
 
@@ -50,6 +52,7 @@ def inertia_and_bias(
         q,
         qd,
         np.zeros_like(q),
+        blocks=("qdd",),
         drive=drive,
         payload_kg=payload_kg,
         friction=friction,
@@ -163,20 +166,28 @@ def forward_dynamics(
     friction: bool = True,
     friction_speed_scale_rad_s: float = 0.5,
     check: bool = True,
+    threads: int | None = None,
 ) -> np.ndarray:
-    """The accelerations qdd (N, 6) the motor torques (N, 6) produce: A(q) qdd = tau - b(q, qd)."""
+    """The accelerations qdd (N, 6) the motor torques (N, 6) produce: A(q) qdd = tau - b(q, qd).
+
+    One compiled kernel per batch (A and b by AD, solved by CasADi's symbolic QR inside the C).
+    """
+    _friction_must_be_smooth(friction, friction_speed_scale_rad_s)
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    qd = np.atleast_2d(np.asarray(qd, dtype=float))
     torque_nm = np.atleast_2d(np.asarray(torque_nm, dtype=float))
-    if check and not np.isfinite(torque_nm).all():
-        sample = int(np.flatnonzero(~np.isfinite(torque_nm).all(axis=1))[0])
-        raise ValueError(f"sample {sample}: motor torque is not finite: {torque_nm[sample].tolist()}")
-    a, b = inertia_and_bias(
-        machine,
-        q,
-        qd,
-        drive=drive,
-        payload_kg=payload_kg,
-        friction=friction,
-        friction_speed_scale_rad_s=friction_speed_scale_rad_s,
-        check=check,
+    for name, array in (("q", q), ("qd", qd), ("torque_nm", torque_nm)):
+        if array.ndim != 2 or array.shape[1] != 6 or array.shape[0] != q.shape[0]:
+            raise ValueError(f"{name} must have shape ({q.shape[0]}, 6), got {array.shape}")
+    if check:
+        checks.check_finite("qd", qd, tuple(f"qd_{n}" for n in Q_NAMES))
+        checks.check_finite("torque", torque_nm, tuple(f"M{k}" for k in range(1, 7)))
+        machine.direct_kinematics(q, check_ranges=False)
+    drive_block, friction_block = machine.drive_inputs(
+        q.shape[0], drive, payload_kg, friction, friction_speed_scale_rad_s
     )
-    return np.linalg.solve(a, (torque_nm - b)[..., None])[..., 0]
+    function = machine.function("forward_dynamics")
+    qdd = function(q, qd, torque_nm, drive_block, friction_block, threads=threads)
+    if check:
+        checks.check_outputs_finite("forward dynamics", qdd, function.info.outputs)
+    return qdd

@@ -22,6 +22,9 @@ from .library import CompiledFunction, ModelLibrary, load_library
 from .model import Model, load_model
 from .names import BODY_NAMES, JOINT_NAMES, POSE_NAMES, Q_NAMES
 
+#: The Jacobians of the motor torques the compiled code provides.
+JACOBIAN_BLOCKS = ("q", "qd", "qdd", "drive")
+
 __all__ = ["BODY_NAMES", "JOINT_NAMES", "POSE_NAMES", "Q_NAMES", "Machine", "Result"]
 
 
@@ -325,18 +328,32 @@ class Machine:
         return self._dynamics("motor_torques", q, qd, qdd, **_dynamics_options(options)).array
 
     def motor_torque_jacobians(
-        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, **options: object
+        self,
+        q: np.ndarray,
+        qd: np.ndarray,
+        qdd: np.ndarray,
+        blocks: tuple[str, ...] = JACOBIAN_BLOCKS,
+        **options: object,
     ) -> dict[str, np.ndarray]:
-        """Motor torques (N, 6) and their Jacobians: "q", "qd", "qdd" (N, 6, 6), "drive" (N, 6, 28)."""
+        """Motor torques (N, 6) and their Jacobians: "q", "qd", "qdd" (N, 6, 6), "drive" (N, 6, 28).
+
+        ``blocks`` names the Jacobians wanted; only the compiled kernels that hold them run
+        ("qd" and "qdd" come from one kernel).
+        """
+        unknown = set(blocks) - set(JACOBIAN_BLOCKS)
+        if unknown:
+            raise ValueError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
         out: dict[str, np.ndarray] = {}
         kwargs = _dynamics_options(options)
-        for suffix, blocks in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
+        for suffix, kernel_blocks in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
+            if not set(kernel_blocks) & set(blocks):
+                continue
             result = self._dynamics(f"motor_torques_jacobian_{suffix}", q, qd, qdd, **kwargs).array
             out["torque"] = result[:, :6]
-            width = sum(6 if b != "drive" else 28 for b in blocks)
+            width = sum(6 if b != "drive" else 28 for b in kernel_blocks)
             jac = result[:, 6:].reshape(-1, 6, width)
             start = 0
-            for b in blocks:
+            for b in kernel_blocks:
                 size = 6 if b != "drive" else 28
                 out[b] = jac[:, :, start : start + size]
                 start += size

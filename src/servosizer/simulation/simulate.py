@@ -19,7 +19,7 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import BPoly
 
 from ..drives import DriveParameters
-from ..forward import inertia_and_bias
+from ..forward import forward_dynamics, inertia_and_bias
 from ..machine import Machine
 from ..sizing.catalog import Motor
 from ..sizing.tasks import TaskMotion
@@ -140,7 +140,20 @@ class _Plant:
         columns = y.reshape(12, -1)
         q, qd = columns[:6].T, columns[6:].T
         a, b, _, applied, _, _ = self.loads(t, q, qd)
-        qdd = np.linalg.solve(a, (applied - b)[..., None])[..., 0]
+        if a is None:
+            qdd = forward_dynamics(
+                self.machine,
+                q,
+                qd,
+                applied,
+                drive=self.drive,
+                payload_kg=self.reference.payload_at(t),
+                friction=self.friction,
+                friction_speed_scale_rad_s=self.scale,
+                check=False,
+            )
+        else:
+            qdd = np.linalg.solve(a, (applied - b)[..., None])[..., 0]
         out = np.concatenate([qd.T, qdd.T], axis=0)
         if not np.isfinite(out).all():
             raise SimulationError(

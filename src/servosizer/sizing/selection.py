@@ -169,6 +169,7 @@ def evaluate_task(
             task.q,
             task.qd,
             task.qdd,
+            blocks=("qdd",),
             drive=drive.with_(rotor_inertia_kg_m2=tuple(without_rotor)),
             check=False,
             **kwargs,
