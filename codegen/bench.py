@@ -170,27 +170,30 @@ def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: 
 
     samples = q.shape[0]
     console.print("timing forward dynamics …")
-    torque = np.random.default_rng(3).uniform(-2, 2, q.shape)
-    options = {"payload_kg": 10.0, "friction_speed_scale_rad_s": 0.5, "check": False}
+    torque = np.random.default_rng(3).uniform(-2, 2, q.shape) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
+    drive, friction = machine.drive_inputs(samples, payload_kg=10.0, friction_speed_scale_rad_s=0.5)
+    inputs = [np.asfortranarray(x) for x in (q, qd, torque, drive, friction)]
+    rates_inputs = [np.asfortranarray(x) for x in (q, qd, np.zeros_like(q), drive, friction)]
     out: dict[str, object] = {}
-    for threads in (1, 2):
+    for name, args, key in (
+        ("forward_dynamics", inputs, "forward_kernel"),
+        ("motor_torques_jacobian_rates", rates_inputs, "inertia_and_bias_kernel"),
+    ):
+        function = machine.function(name)
+        result = np.empty((len(function.info.outputs), samples)).T
+        out[f"{key}_operations"] = function.info.operations
+        for threads in (1, 2):
 
-        def kernel(t=threads):
-            machine.motor_torque_jacobians(
-                q,
-                qd,
-                np.zeros_like(q),
-                check=False,
-                check_ranges=False,
-                threads=t,
-                payload_kg=10.0,
-                friction_speed_scale_rad_s=0.5,
-            )
+            def call(f=function, a=args, r=result, t=threads):
+                f(*a, threads=t, out=r)
 
-        out[f"inertia_and_bias_kernel_{threads}core_ns"] = best_time(kernel, repeats) / samples * 1e9
+            out[f"{key}_{threads}core_ns"] = best_time(call, repeats) / samples * 1e9
+    options = {"payload_kg": 10.0, "friction_speed_scale_rad_s": 0.5, "check": False}
     a, b = inertia_and_bias(machine, q, qd, **options)
-    out["batched_solve_ns"] = best_time(lambda: np.linalg.solve(a, (torque - b)[..., None]), repeats) / samples * 1e9
-    out["forward_dynamics_ns"] = (
+    out["numpy_solve_of_A_b_ns"] = (
+        best_time(lambda: np.linalg.solve(a, (torque - b)[..., None]), repeats) / samples * 1e9
+    )
+    out["forward_dynamics_api_ns"] = (
         best_time(lambda: forward_dynamics(machine, q, qd, torque, **options), repeats) / samples * 1e9
     )
     out["orin_walker_inertia_ns"] = (
@@ -206,20 +209,18 @@ def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: 
         simulation[controller] = tasks[0].duration_s / result.wall_time_s
     out["simulated_s_per_wall_s"] = simulation
     table = Table(title=f"forward dynamics, N = {samples:,}: ns per sample (best of {repeats})")
-    for column in ("A and b kernel, 1 core", "2 cores", "batched solve", "forward dynamics (2 cores)", "Orin-Walker A"):
+    columns = {
+        "forward kernel, 1 core": "forward_kernel_1core_ns",
+        "2 cores": "forward_kernel_2core_ns",
+        "API (checks off, allocating)": "forward_dynamics_api_ns",
+        "baseline: A, b kernel 1 core": "inertia_and_bias_kernel_1core_ns",
+        "2 cores ": "inertia_and_bias_kernel_2core_ns",
+        "+ NumPy solve": "numpy_solve_of_A_b_ns",
+        "A by Orin-Walker (7 ID calls)": "orin_walker_inertia_ns",
+    }
+    for column in columns:
         table.add_column(column, justify="right")
-    table.add_row(
-        *(
-            f"{out[k]:.0f}"
-            for k in (
-                "inertia_and_bias_kernel_1core_ns",
-                "inertia_and_bias_kernel_2core_ns",
-                "batched_solve_ns",
-                "forward_dynamics_ns",
-                "orin_walker_inertia_ns",
-            )
-        )
-    )
+    table.add_row(*(f"{out[k]:.0f}" for k in columns.values()))
     console.print(table)
     console.print(
         "simulated s per wall s, reference task (trapezoidal, Radau, rtol 1e-8): "

@@ -86,6 +86,8 @@ def test_a_too_small_motor_saturates(machine, trapezoid):
     result = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive)
     saturation = result.saturation_time_s()
     assert saturation[0] > 0.1
+    events = result.saturation_events()
+    assert events[0] and all(end >= start for start, end in events[0]) and not any(events[1:])
     assert (saturation[1:] == 0).all()
     assert (np.abs(result.torque_nm) <= result.torque_limit_nm * (1 + 1e-12)).all()
     assert result.tcp_error_m.max() > 1e-2

@@ -19,6 +19,7 @@ def simulation_record(result: SimulationResult) -> dict[str, Any]:
     error = result.q_ref - result.q
     duration = float(t[-1] - t[0])
     saturation = result.saturation_time_s()
+    events = result.saturation_events()
     return {
         "task": result.task.name,
         "duration_s": duration,
@@ -34,6 +35,7 @@ def simulation_record(result: SimulationResult) -> dict[str, Any]:
                 "rms_torque_nm": rms(result.torque_nm[:, k], t),
                 "peak_speed_rad_s": float(np.abs(result.motor_speed_rad_s[:, k]).max()),
                 "saturation_time_s": float(saturation[k]),
+                "saturation_events_s": [list(event) for event in events[k]],
             }
             for k in range(6)
         },

@@ -95,6 +95,17 @@ class SimulationResult:
     def saturated(self) -> np.ndarray:
         return np.abs(self.torque_command_nm) > self.torque_limit_nm * (1 + 1e-12)
 
+    def saturation_events(self) -> list[list[tuple[float, float]]]:
+        """Per motor, the (start, end) times (s) of each run of saturated samples."""
+        events: list[list[tuple[float, float]]] = []
+        for k in range(6):
+            mask = self.saturated[:, k].astype(int)
+            edges = np.flatnonzero(np.diff(np.concatenate([[0], mask, [0]])))
+            events.append(
+                [(float(self.t[a]), float(self.t[b - 1])) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+            )
+        return events
+
     def saturation_time_s(self) -> np.ndarray:
         """Per motor, the time the command exceeds the motor's envelope (trapezoidal over the samples)."""
         mask = self.saturated.astype(float)
