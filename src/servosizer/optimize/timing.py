@@ -3,12 +3,13 @@
 The path is cut into N intervals of arc length; the decision variables are the squared path
 speeds b_k = ṡ² at the N + 1 nodes (b_0 = b_N = 0, rest to rest). Over interval j the path
 acceleration is constant, a_j = (b_{j+1} - b_j) / (2 Δs), and the motor torques are evaluated at
-its midpoint with ṡ² = (b_j + b_{j+1}) / 2 by the compiled inverse dynamics; their derivatives
+its start, middle and end by the compiled inverse dynamics; their derivatives
 with respect to b come from the compiled Jacobian kernel (d tau / d qd, d tau / d qdd) by the
 chain rule, so IPOPT sees exact first derivatives and no finite differences. The cycle time is
 sum 2 Δs / (sqrt(b_j) + sqrt(b_{j+1})).
 
-Constraints, for every motor: |tau| within the peak curve at the motor's speed at every interval,
+Constraints, for every motor: |tau| within the peak curve at the motor's speed at the start,
+middle and end of every interval,
 the maximum speed at every node, and the RMS torque over the move within the S1 curve at the
 mean speed, each with a margin (``margin`` < 1) that the sizing checks on a densely resampled
 trajectory then confirm.
@@ -36,17 +37,29 @@ class OptimizationError(RuntimeError):
     """An optimisation that did not converge, or whose result fails the checks."""
 
 
+#: Where in each interval the torques are evaluated: its start, middle and end.
+POINT_WEIGHTS = (0.0, 0.5, 1.0)
+
+
 class PathTorques(ca.Callback):
-    """tau at the interval midpoints (6N, interval-major) as a function of b (N+1): compiled code inside."""
+    """tau (6P, point-major) at three points of every interval as a function of b (N+1).
+
+    Point p of interval j sits at s_j + w Δs with w in POINT_WEIGHTS, where ṡ² = (1 - w) b_j + w b_{j+1}
+    and s̈ = (b_{j+1} - b_j) / (2 Δs): the compiled inverse dynamics evaluates them, the compiled
+    Jacobian kernel gives their derivatives.
+    """
 
     def __init__(self, machine: Machine, path: PathGeometry, ds: float, drive: DriveParameters, payload_kg: float):
         ca.Callback.__init__(self)
         self.machine = machine
-        self.path = path
+        self.path = path  # geometry at the points, interval-major
         self.ds = ds
         self.drive = drive
         self.payload_kg = payload_kg
-        self.n = path.s_m.size  # intervals
+        self.points = path.s_m.size
+        self.n = self.points // len(POINT_WEIGHTS)  # intervals
+        self.weight = np.tile(np.array(POINT_WEIGHTS), self.n)
+        self.interval = np.repeat(np.arange(self.n), len(POINT_WEIGHTS))
         self.construct("path_torques", {"enable_fd": False})
 
     def get_n_in(self) -> int:
@@ -59,7 +72,7 @@ class PathTorques(ca.Callback):
         return ca.Sparsity.dense(self.n + 1, 1)
 
     def get_sparsity_out(self, i: int) -> ca.Sparsity:
-        return ca.Sparsity.dense(6 * self.n, 1)
+        return ca.Sparsity.dense(6 * self.points, 1)
 
     def _options(self) -> dict:
         return {
@@ -69,15 +82,17 @@ class PathTorques(ca.Callback):
             "check": False,
         }
 
-    def midpoint_states(self, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def point_states(self, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """ṡ² and s̈ at every point, and the resulting qd, qdd."""
         b = np.maximum(np.asarray(b, dtype=float).ravel(), 0.0)
-        b_mid = 0.5 * (b[:-1] + b[1:])
-        a = (b[1:] - b[:-1]) / (2.0 * self.ds)
-        qd, qdd = self.path.states(np.sqrt(b_mid), a)
-        return b_mid, a, qd, qdd
+        j, w = self.interval, self.weight
+        b_point = (1.0 - w) * b[j] + w * b[j + 1]
+        a = (b[j + 1] - b[j]) / (2.0 * self.ds)
+        qd, qdd = self.path.states(np.sqrt(b_point), a)
+        return b_point, a, qd, qdd
 
     def torques(self, b: np.ndarray) -> np.ndarray:
-        _, _, qd, qdd = self.midpoint_states(b)
+        _, _, qd, qdd = self.point_states(b)
         return self.machine.motor_torques(self.path.q, qd, qdd, check_ranges=False, **self._options())
 
     def eval(self, arg):
@@ -87,18 +102,22 @@ class PathTorques(ca.Callback):
         return True
 
     def jacobian_blocks(self, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """d tau_j / d b_j and d tau_j / d b_{j+1}, each (N, 6)."""
-        b_mid, _, qd, qdd = self.midpoint_states(b)
+        """d tau_p / d b_j and d tau_p / d b_{j+1} for every point p of interval j, each (P, 6)."""
+        b_point, _, qd, qdd = self.point_states(b)
         jac = self.machine.motor_torque_jacobians(
             self.path.q, qd, qdd, blocks=("qd", "qdd"), check_ranges=False, **self._options()
         )
-        dq = self.path.dq_ds
-        d2q = self.path.d2q_ds2
-        speed = np.sqrt(np.maximum(b_mid, 1e-300))
-        via_speed = np.einsum("nij,nj->ni", jac["qd"], dq / (4.0 * speed[:, None]))
-        via_curvature = np.einsum("nij,nj->ni", jac["qdd"], 0.5 * d2q)
+        dq, d2q = self.path.dq_ds, self.path.d2q_ds2
+        w = self.weight[:, None]
+        moving = b_point > 0.0
+        # d qd / d b_point = q' / (2 sqrt(b)); where b = 0 the node is fixed at rest (b_0 = b_N = 0).
+        per_b = np.where(moving[:, None], dq / (2.0 * np.sqrt(np.where(moving, b_point, 1.0)))[:, None], 0.0)
+        via_speed = np.einsum("nij,nj->ni", jac["qd"], per_b)
+        via_curvature = np.einsum("nij,nj->ni", jac["qdd"], d2q)
         via_acceleration = np.einsum("nij,nj->ni", jac["qdd"], dq / (2.0 * self.ds))
-        return via_speed + via_curvature - via_acceleration, via_speed + via_curvature + via_acceleration
+        left = (1.0 - w) * (via_speed + via_curvature) - via_acceleration
+        right = w * (via_speed + via_curvature) + via_acceleration
+        return left, right
 
     def get_jacobian(self, name, inames, onames, opts):
         outer = self
@@ -115,7 +134,7 @@ class PathTorques(ca.Callback):
                 return 1
 
             def get_sparsity_in(self, i: int) -> ca.Sparsity:
-                return ca.Sparsity.dense(outer.n + 1, 1) if i == 0 else ca.Sparsity(6 * outer.n, 1)
+                return ca.Sparsity.dense(outer.n + 1, 1) if i == 0 else ca.Sparsity(6 * outer.points, 1)
 
             def get_sparsity_out(self, i: int) -> ca.Sparsity:
                 return outer.jacobian_sparsity()
@@ -124,24 +143,61 @@ class PathTorques(ca.Callback):
                 left, right = outer.jacobian_blocks(np.asarray(arg[0]))
                 return [outer.jacobian_matrix(left, right)]
 
+            # Second derivatives of the torques along the path are taken as zero: tau is affine in
+            # the path acceleration and in b = ṡ² but for the friction, so IPOPT's "exact" Hessian
+            # keeps the objective's and the constraint map's curvature (a Gauss-Newton-like model).
+            def has_jacobian(self, *args) -> bool:
+                return True
+
+            def get_jacobian(self, name2, inames2, onames2, opts2):
+                rows = 6 * outer.points * (outer.n + 1)
+
+                class Zero(ca.Callback):
+                    def __init__(self) -> None:
+                        ca.Callback.__init__(self)
+                        self.construct(name2, {**opts2, "enable_fd": False})
+
+                    def get_n_in(self) -> int:
+                        return 3
+
+                    def get_n_out(self) -> int:
+                        return 2  # with respect to b, and to the nominal torques (an input too)
+
+                    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+                        if i == 0:
+                            return ca.Sparsity.dense(outer.n + 1, 1)
+                        if i == 1:
+                            return ca.Sparsity(6 * outer.points, 1)
+                        return ca.Sparsity(outer.jacobian_sparsity().size1(), outer.jacobian_sparsity().size2())
+
+                    def get_sparsity_out(self, i: int) -> ca.Sparsity:
+                        return ca.Sparsity(rows, outer.n + 1 if i == 0 else 6 * outer.points)
+
+                    def eval(self, arg):
+                        return [ca.DM(self.get_sparsity_out(0), 0.0), ca.DM(self.get_sparsity_out(1), 0.0)]
+
+                self._zero = Zero()
+                return self._zero
+
         self._jacobian = Jacobian()  # CasADi keeps no reference: we must
         return self._jacobian
 
     def jacobian_sparsity(self) -> ca.Sparsity:
         rows, cols = self._pattern()
-        return ca.Sparsity.triplet(6 * self.n, self.n + 1, rows.tolist(), cols.tolist())
+        return ca.Sparsity.triplet(6 * self.points, self.n + 1, rows.tolist(), cols.tolist())
 
     def _pattern(self) -> tuple[np.ndarray, np.ndarray]:
-        j = np.repeat(np.arange(self.n), 6)
-        i = np.tile(np.arange(6), self.n)
-        rows = np.concatenate([6 * j + i, 6 * j + i])
+        p = np.repeat(np.arange(self.points), 6)
+        i = np.tile(np.arange(6), self.points)
+        j = self.interval[p]
+        rows = np.concatenate([6 * p + i, 6 * p + i])
         cols = np.concatenate([j, j + 1])
         return rows, cols
 
     def jacobian_matrix(self, left: np.ndarray, right: np.ndarray) -> ca.DM:
         rows, cols = self._pattern()
         values = np.concatenate([left.reshape(-1), right.reshape(-1)])
-        return ca.DM.triplet(rows.tolist(), cols.tolist(), values.tolist(), 6 * self.n, self.n + 1)
+        return ca.DM.triplet(rows.tolist(), cols.tolist(), values.tolist(), 6 * self.points, self.n + 1)
 
 
 @dataclass
@@ -163,11 +219,14 @@ class TimingProblem:
             raise ValueError(f"at least 10 intervals, got {self.intervals}")
         self.ds = self.path.length_m / self.intervals
         self.s_nodes = np.linspace(0.0, self.path.length_m, self.intervals + 1)
-        self.midpoints = PathGeometryCache(self.machine, self.path, 0.5 * (self.s_nodes[:-1] + self.s_nodes[1:]))
+        weights = np.array(POINT_WEIGHTS)
+        self.s_points = (self.s_nodes[:-1, None] + weights[None, :] * self.ds).reshape(-1)
+        self.points = self.path.geometry(self.machine, self.s_points)
         self.nodes = self.path.geometry(self.machine, self.s_nodes)
-        self.torque = PathTorques(self.machine, self.midpoints.geometry, self.ds, self.drive, self.payload_kg)
-        self.motor_per_s_mid = np.abs(self.midpoints.geometry.motor_rates_per_path_speed(self.drive))  # (N, 6) rad/m
+        self.torque = PathTorques(self.machine, self.points, self.ds, self.drive, self.payload_kg)
+        self.motor_per_s_points = np.abs(self.points.motor_rates_per_path_speed(self.drive))  # (P, 6) rad/m
         self.motor_per_s_nodes = np.abs(self.nodes.motor_rates_per_path_speed(self.drive))
+        self.friction_nm = np.asarray(self.drive.friction_torque_nm, dtype=float)
 
     def speed_bound_b(self) -> np.ndarray:
         """The largest b at each node that keeps every motor within its maximum speed (times margin)."""
@@ -181,27 +240,44 @@ class TimingProblem:
         return float(np.sum(2.0 * self.ds / np.maximum(root[:-1] + root[1:], 1e-300)))
 
     def constraint_function(self) -> ca.Function:
-        """(b, tau) -> (g, T) in SX: g <= 0 scaled to the limits (peak torque per interval and motor,
-        RMS per motor); T the duration."""
+        """(b, tau) -> (g, T) in SX: g <= 0 scaled to the limits (peak torque at every point and motor,
+        RMS per motor); T the duration.
+
+        At the two rest points (start and end) the smooth friction of the NLP is zero while the
+        paper's rule gives Mt0 in the direction of the acceleration: Mt0 is added there.
+        """
         n = self.intervals
+        points = len(POINT_WEIGHTS) * n
         b = ca.SX.sym("b", n + 1)
-        tau = ca.reshape(ca.SX.sym("tau", 6 * n), 6, n)  # column j: interval j
-        speed_mid = ca.sqrt(0.5 * (b[:-1] + b[1:]) + 1e-12)
+        tau = ca.reshape(ca.SX.sym("tau", 6 * points), 6, points)  # column p: point p
+        weight = np.tile(np.array(POINT_WEIGHTS), n)
+        interval = np.repeat(np.arange(n), len(POINT_WEIGHTS))
+        b_point = ca.vertcat(
+            *[(1 - weight[p]) * b[interval[p]] + weight[p] * b[interval[p] + 1] for p in range(points)]
+        )
+        speed_point = ca.sqrt(b_point + 1e-12)
         root = ca.sqrt(b + 1e-12)
         dt = 2.0 * self.ds / (root[:-1] + root[1:])
         total = ca.sum1(dt)
+        rest = np.zeros(points)
+        rest[0] = rest[-1] = 1.0
+        # the RMS integral: Simpson's rule in time over each interval's three points
+        simpson = [1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0]
         g = []
         for i, motor in enumerate(self.motors):
             peak_points = np.asarray(motor.peak_curve_rpm_nm, dtype=float)
             s1_points = np.asarray(motor.continuous_curve_rpm_nm, dtype=float)
-            omega = self.motor_per_s_mid[:, i] * speed_mid
+            omega = self.motor_per_s_points[:, i] * speed_point
             grid, values = ca.DM(peak_points[:, 0] * RPM), ca.DM(peak_points[:, 1])
-            peak = ca.vertcat(*[ca.pw_lin(omega[j], grid, values) for j in range(n)]) * self.margin
-            g.append(tau[i, :].T / peak - 1.0)
-            g.append(-tau[i, :].T / peak - 1.0)
-            mean_speed = float(np.sum(self.motor_per_s_mid[:, i]) * self.ds) / total
+            peak = ca.vertcat(*[ca.pw_lin(omega[p], grid, values) for p in range(points)]) * self.margin
+            extra = ca.DM(rest * self.friction_nm[i])
+            g.append((tau[i, :].T + extra) / peak - 1.0)
+            g.append((-tau[i, :].T + extra) / peak - 1.0)
+            mean_speed = float(np.sum(self.motor_per_s_points[1::3, i]) * self.ds) / total
             s1 = ca.pw_lin(mean_speed, ca.DM(s1_points[:, 0] * RPM), ca.DM(s1_points[:, 1])) * self.margin
-            g.append(ca.sum1(tau[i, :].T ** 2 * dt) / total / s1**2 - 1.0)
+            squares = ca.reshape(tau[i, :].T ** 2, len(POINT_WEIGHTS), n)  # column j: interval j
+            integral = ca.sum1(ca.mtimes(ca.DM(simpson).T, squares).T * dt)
+            g.append(integral / total / s1**2 - 1.0)
         tau_flat = ca.reshape(tau, -1, 1)
         return ca.Function("timing_constraints", [b, tau_flat], [ca.vertcat(*g), total], ["b", "tau"], ["g", "T"])
 
@@ -211,13 +287,6 @@ class TimingProblem:
             self._constraints = self.constraint_function()
         g, total = self._constraints(b, self.torque(b))
         return g, total
-
-
-class PathGeometryCache:
-    """Geometry at the midpoints, computed once."""
-
-    def __init__(self, machine: Machine, path: LinearPath, s_m: np.ndarray) -> None:
-        self.geometry = path.geometry(machine, s_m)
 
 
 @dataclass
@@ -244,19 +313,24 @@ class TimingResult:
         return t, np.clip(s, 0.0, problem.path.length_m), sd, a[j]
 
 
+def _duration_mx(problem: TimingProblem, b: ca.MX) -> ca.MX:
+    root = ca.sqrt(b + 1e-12)
+    return ca.sum1(2.0 * problem.ds / (root[:-1] + root[1:]))
+
+
 def _solve(problem: TimingProblem, x: ca.MX, b: ca.MX, x0: np.ndarray, lbx, ubx, extra_g=None) -> tuple:
-    g, total = problem.constraints(b)
+    g, _ = problem.constraints(b)
+    total = _duration_mx(problem, b)  # apart from the torques: its gradient needs no dynamics
     constraints = [g] if extra_g is None else [g, extra_g]
     gg = ca.vertcat(*constraints)
     nlp = {"x": x, "f": total, "g": gg}
     options = {
         "ipopt.print_level": 0,
         "print_time": False,
-        "ipopt.hessian_approximation": "limited-memory",
-        "ipopt.tol": 1e-7,
-        "ipopt.acceptable_tol": 1e-5,
-        "ipopt.acceptable_iter": 10,
-        "ipopt.max_iter": 1000,
+        "ipopt.tol": 1e-6,
+        "ipopt.acceptable_tol": 1e-4,
+        "ipopt.acceptable_iter": 5,
+        "ipopt.max_iter": 400,
         "ipopt.sb": "yes",
     }
     solver = ca.nlpsol("timing", "ipopt", nlp, options)
@@ -265,7 +339,7 @@ def _solve(problem: TimingProblem, x: ca.MX, b: ca.MX, x0: np.ndarray, lbx, ubx,
     seconds = time.perf_counter() - started
     stats = solver.stats()
     info = {
-        "solver": "IPOPT (CasADi), limited-memory Hessian, exact first derivatives",
+        "solver": "IPOPT (CasADi): exact first derivatives; Hessian without the torques' own curvature",
         "status": stats["return_status"],
         "success": bool(stats["success"]),
         "iterations": int(stats["iter_count"]),
@@ -281,6 +355,7 @@ def time_optimal(problem: TimingProblem, start: TimingResult | None = None) -> T
     upper = problem.speed_bound_b()
     upper[0] = upper[-1] = 0.0
     x0 = np.minimum(start.b_nodes, upper) if start is not None else 0.1 * upper * np.sin(np.linspace(0, np.pi, n + 1))
+    # the path speed between the nodes is free; at the nodes it is bounded by the motors' speeds
     solution, info, _ = _solve(problem, b, b, x0, np.zeros(n + 1), upper)
     values = np.asarray(solution["x"]).ravel()
     return TimingResult("time-optimal", values, problem.duration(values), {}, info)
@@ -300,28 +375,47 @@ def profile_b(problem: TimingProblem, acceleration, speed=None):
 
 
 def fastest_profile(
-    problem: TimingProblem, kind: str = "trapezoidal", x0: tuple[float, ...] | None = None
+    problem: TimingProblem, kind: str = "trapezoidal", starts: list[tuple[float, ...]] | None = None
 ) -> TimingResult:
-    """The acceleration (and cruise speed) of the fastest feasible trapezoid (or triangle)."""
+    """The acceleration (and cruise speed) of the fastest feasible trapezoid (or triangle).
+
+    The trapezoid's b = min(2 a s, v², 2 a (L - s)) has kinks, so IPOPT runs from several starts
+    (the fastest triangle's acceleration and peak speed among them) and the best is kept.
+    """
     if kind not in ("trapezoidal", "triangular"):
         raise ValueError(f"kind must be 'trapezoidal' or 'triangular', got {kind!r}")
     upper = problem.speed_bound_b()
-    v_max = float(np.sqrt(np.min(upper[1:-1])))
-    if kind == "trapezoidal":
-        x = ca.MX.sym("x", 2)
-        b = profile_b(problem, x[0], x[1])
-        start = np.array(x0 if x0 is not None else (1.0, 0.5 * v_max))
-        lbx, ubx = [1e-3, 1e-3], [1e3, 1e2]
-    else:
+    length = problem.path.length_m
+    if kind == "triangular":
         x = ca.MX.sym("x", 1)
         b = profile_b(problem, x[0])
-        start = np.array(x0 if x0 is not None else (1.0,))
+        candidates = starts or [(1.0,), (10.0,)]
         lbx, ubx = [1e-3], [1e3]
+    else:
+        x = ca.MX.sym("x", 2)
+        b = profile_b(problem, x[0], x[1])
+        triangle = fastest_profile(problem, "triangular")
+        a_tri = triangle.parameters["acceleration_m_s2"]
+        v_low = float(np.sqrt(np.min(upper[1:-1])))
+        candidates = starts or [(a_tri, math.sqrt(a_tri * length)), (1.0, 0.5 * v_low), (2.0 * a_tri, 0.5 * v_low)]
+        lbx, ubx = [1e-3, 1e-3], [1e3, 1e2]
     speed_g = b[1:-1] - upper[1:-1]  # max speed at the nodes
-    solution, info, _ = _solve(problem, x, b, start, lbx, ubx, extra_g=speed_g)
-    values = np.asarray(solution["x"]).ravel()
-    b_values = profile_b(problem, *values)
-    parameters = {"acceleration_m_s2": float(values[0])}
-    if kind == "trapezoidal":
-        parameters["speed_m_s"] = float(values[1])
-    return TimingResult(kind, b_values, problem.duration(b_values), parameters, info)
+    best: TimingResult | None = None
+    total_time = 0.0
+    for start in candidates:
+        solution, info, _ = _solve(problem, x, b, np.array(start, dtype=float), lbx, ubx, extra_g=speed_g)
+        total_time += info["wall_time_s"]
+        if not info["success"]:
+            continue
+        values = np.asarray(solution["x"]).ravel()
+        b_values = profile_b(problem, *values)
+        parameters = {"acceleration_m_s2": float(values[0])}
+        if kind == "trapezoidal":
+            parameters["speed_m_s"] = float(min(values[1], math.sqrt(values[0] * length)))
+        result = TimingResult(kind, b_values, problem.duration(b_values), parameters, info)
+        if best is None or result.duration_s < best.duration_s:
+            best = result
+    if best is None:
+        raise OptimizationError(f"IPOPT found no feasible {kind} profile from {len(candidates)} starts")
+    best.solver = {**best.solver, "starts": len(candidates), "wall_time_s": total_time}
+    return best
