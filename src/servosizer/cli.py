@@ -534,6 +534,146 @@ def simulate(
     out.print(f"report: {target / 'report.html'} (summary.json, samples.csv, figures/ beside it)")
 
 
+@main.command()
+@model_option
+@code_dir_option
+@click.option(
+    "--task",
+    "task_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Task file (default: the reference task). The timing study takes the first task's first "
+    "linear move; the drive design uses every task.",
+)
+@click.option("--study", type=click.Choice(["both", "timing", "drives"]), default="both", show_default=True)
+@click.option(
+    "--catalog",
+    "catalog_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Motor catalog (default: the shipped one).",
+)
+@click.option("--motors", default=None, help="Six catalog motor names M1,...,M6 (default: the motors `size` chooses).")
+@click.option("--intervals", default=60, show_default=True, type=int, help="Path intervals of the timing NLP.")
+@click.option(
+    "--margin",
+    default=0.97,
+    show_default=True,
+    type=float,
+    help="Every limit of the timing NLP times this (the sizing checks then confirm the result).",
+)
+@click.option(
+    "--out",
+    "out_dir",
+    type=click.Path(file_okay=False),
+    default="servosizer-optimization",
+    show_default=True,
+    help="Report directory (replaced as a whole when the run succeeds).",
+)
+def optimize(
+    model_path: str | None,
+    code_dir: str | None,
+    task_path: str | None,
+    study: str,
+    catalog_path: str | None,
+    motors: str | None,
+    intervals: int,
+    margin: float,
+    out_dir: str,
+) -> None:
+    """Fastest motion the motors allow along the task's path, and the drive design (screw leads,
+    wrist ratios) that loads them least; IPOPT with the compiled Jacobians, confirmed by the
+    sizing checks, a grid search and finite differences. Writes report.html, figures/, summary.json."""
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from .optimize.path import LinearPath
+    from .optimize.studies import design_study, timing_study
+    from .optimize.timing import OptimizationError
+    from .report.bundle import optimization_files, write_directory_atomically
+    from .sizing.catalog import CatalogError, load_catalog
+    from .sizing.selection import SizingError, select_motors
+    from .sizing.tasks import TaskError, load_tasks, task_motions
+
+    machine = _load_machine(model_path, code_dir)
+    console = Console(stderr=True)
+    try:
+        catalog = load_catalog(catalog_path)
+        task_file = load_tasks(task_path)
+        with Progress(
+            SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console, transient=True
+        ) as progress:
+            step = progress.add_task("sampling the tasks")
+            tasks = task_motions(machine, task_file)
+            if motors is None:
+                progress.update(step, description="choosing the motors (servosizer size)")
+                sizing = select_motors(machine, tasks, catalog)
+                if not sizing.complete:
+                    raise ValueError("no catalog motor passes on some axis; name the motors with --motors")
+                chosen = [s.chosen.motor for s in sizing.selections]
+                motors_from = f"chosen by the sizing of these tasks against {catalog.source}"
+            else:
+                names = [name.strip() for name in motors.split(",")]
+                if len(names) != 6:
+                    raise ValueError(f"--motors takes six names M1,...,M6, got {len(names)}: {motors!r}")
+                try:
+                    chosen = [catalog[name] for name in names]
+                except KeyError as error:
+                    raise ValueError(f"--motors: {error.args[0]}") from None
+                motors_from = f"given on the command line, from {catalog.source}"
+            timing = design = None
+            if study in ("both", "timing"):
+                spec, task = task_file.spec.task[0], tasks[0]
+                linear = next((k for k, m in enumerate(spec.move) if m.type == "linear"), None)
+                if linear is None:
+                    raise ValueError(f"{task_file.source}: task {spec.name!r} has no linear move to time")
+                segment = task.segments[linear]
+                ends = machine.direct_kinematics(task.q[[segment.first, segment.stop - 1]], check=False)
+                tcp = ends.vector("tcp_")
+                path = LinearPath(tcp[0], tcp[1], ends.rotation()[0])
+                move = spec.move[linear]
+                progress.update(step, description="timing: fastest triangle, trapezoid, time-optimal, grid search")
+                timing = timing_study(
+                    machine,
+                    task,
+                    path,
+                    (move.acceleration_m_s2, move.speed_m_s),
+                    chosen,
+                    intervals=intervals,
+                    margin=margin,
+                )
+            if study in ("both", "drives"):
+                progress.update(step, description="drive design: leads and wrist ratios")
+                design = design_study(machine, tasks, catalog, chosen)
+            progress.update(step, description="drawing figures")
+            sources = {"model": model_path or machine.model.source, "tasks": task_file.source, "motors": motors_from}
+            files, summary = optimization_files(timing, design, machine, sources)
+            target = write_directory_atomically(out_dir, files)
+    except (CatalogError, TaskError, SizingError, OptimizationError, ValueError) as error:
+        fail(str(error))
+        return
+    out = Console()
+    if summary["timing"]:
+        t = summary["timing"]
+        out.print(
+            f"[bold]timing[/] ({', '.join(t['motors'])}): as given {t['given']['duration_s']:.3f} s, "
+            f"fastest triangle {t['triangular']['duration_s']:.3f} s, "
+            f"trapezoid {t['trapezoidal']['duration_s']:.3f} s, "
+            f"time-optimal {t['time_optimal']['duration_s']:.3f} s "
+            f"({100 * t['time_optimal_gain_over_best_profile']:.1f} % faster); grid best "
+            f"{t['grid_search']['best_duration_s']:.3f} s"
+        )
+    if summary["drives"]:
+        d = summary["drives"]
+        out.print(
+            f"[bold]drives[/]: summed RMS utilisation {d['start']['value']:.3f} -> {d['continuous']['value']:.3f} "
+            f"(continuous) -> {d['snapped']['value']:.3f} (snapped: leads "
+            f"{', '.join(f'{v:g}' for v in d['snapped']['design']['leads_mm'])} mm, wrist ratios "
+            f"{', '.join(f'{v:.0f}' for v in d['snapped']['design']['wrist_first_stage_ratios'])}); motors "
+            f"{', '.join(d['motors_before'])} -> {', '.join(str(m) for m in d['motors_after_with_snapped_design'])}"
+        )
+    out.print(f"report: {target / 'report.html'} (summary.json, figures/ beside it)")
+
+
 def _print_summary(console: Console, summary: dict) -> None:
     from .sizing.motor_checks import CHECK_SHORT
 

@@ -76,6 +76,46 @@ def simulation_files(
     return files, summary
 
 
+def optimization_files(
+    timing, design, machine: Machine, sources: dict[str, str]
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """The optimisation report: HTML, figures and summary.json (either study may be None)."""
+    from .. import __version__
+    from .optimization_figures import design_figure, speed_profile_figure, torque_speed_comparison
+
+    pictures: dict[str, Any] = {}
+    if timing is not None:
+        pictures["speed_profiles"] = lambda: speed_profile_figure(timing)
+        for axis in range(6):
+            pictures[f"torque_speed_M{axis + 1}"] = lambda axis=axis: torque_speed_comparison(timing, axis)
+    if design is not None:
+        pictures["design"] = lambda: design_figure(design)
+    figures_png = _render_figures(pictures, None)
+    summary = {
+        "servosizer_version": __version__,
+        "model": {"name": machine.model.name, "source": sources["model"], "sha256": machine.model.hash},
+        "task_file": sources["tasks"],
+        "motors_from": sources["motors"],
+        "timing": timing.record() if timing is not None else None,
+        "drives": design.record() if design is not None else None,
+    }
+    files = {f"figures/{name}.png": data for name, data in figures_png.items()}
+    files["report.html"] = render("optimization.html.j2", figures_png, summary=summary).encode()
+    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False, default=_plain) + "\n").encode()
+    return files, summary
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays as JSON numbers and lists."""
+    import numpy as np
+
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
 def write_directory_atomically(out_dir: str | Path, files: dict[str, bytes]) -> Path:
     """Write ``files`` into a new directory, then swap it in for ``out_dir``."""
     target = Path(out_dir).resolve()

@@ -189,10 +189,15 @@ def select_motors(
     catalog: Catalog,
     options: SizingOptions | None = None,
     on_iteration: Callable[[int, tuple[str | None, ...]], None] | None = None,
+    base_drive: DriveParameters | None = None,
 ) -> Sizing:
-    """Choose a motor per axis, feeding the choice's rotor inertia back until it settles."""
+    """Choose a motor per axis, feeding the choice's rotor inertia back until it settles.
+
+    ``base_drive`` replaces the model's leads, reduction and friction (a drive design under study);
+    its rotor inertias are the starting point.
+    """
     options = options or SizingOptions()
-    base = DriveParameters.from_model(machine.model)
+    base = base_drive or DriveParameters.from_model(machine.model)
     transmission = transmission_inertia(machine)
     model_rotors = np.asarray(base.rotor_inertia_kg_m2, dtype=float)
     rotors = model_rotors.copy()

@@ -1,0 +1,158 @@
+"""Figures of the optimisation studies: path speed profiles and torque-speed diagrams, start against optimum."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..optimize.studies import DesignStudy, TimingStudy
+from ..optimize.verify import _motion
+from .figures import _envelope, time_step_for_labels
+
+STYLES = {
+    "given": ("0.45", "--", "as given"),
+    "trapezoidal": ("tab:blue", "-", "fastest trapezoid"),
+    "triangular": ("tab:green", "-.", "fastest triangle"),
+    "time_optimal": ("tab:red", "-", "time-optimal"),
+}
+
+
+def _results(study: TimingStudy) -> dict:
+    return {
+        "given": study.given,
+        "trapezoidal": study.trapezoidal,
+        "triangular": study.triangular,
+        "time_optimal": study.optimal,
+    }
+
+
+def speed_profile_figure(study: TimingStudy) -> Figure:
+    """Path speed against arc length and against time for every profile."""
+    fig, (ax_s, ax_t) = plt.subplots(1, 2, figsize=(12, 4.2))
+    for key, result in _results(study).items():
+        colour, style, label = STYLES[key]
+        t, s, sd, _ = _path_samples(study, result)
+        ax_s.plot(s, sd, style, color=colour, label=f"{label}: {result.duration_s:.3f} s")
+        ax_t.plot(t, sd, style, color=colour)
+    ax_s.set_xlabel("arc length s [m]")
+    ax_s.set_ylabel("path speed ṡ [m/s]")
+    ax_t.set_xlabel("time t [s]")
+    ax_t.set_ylabel("path speed ṡ [m/s]")
+    for ax in (ax_s, ax_t):
+        ax.grid(True, alpha=0.3)
+    ax_s.legend(fontsize=8)
+    fig.suptitle(
+        "speed along the path: the profiles and the time-optimal one (same motors, all checks met)", fontsize=11
+    )
+    fig.tight_layout()
+    return fig
+
+
+def _path_samples(study: TimingStudy, result, rate_hz: float = 1000.0):
+    if result.kind in ("trapezoidal", "triangular"):
+        from ..trajectory import Profile
+
+        profile = Profile(
+            study.problem.path.length_m, result.parameters["acceleration_m_s2"], result.parameters.get("speed_m_s")
+        )
+        from ..trajectory import sample_times
+
+        t = sample_times(profile.duration, rate_hz)
+        s, sd, sdd = profile.evaluate(t)
+        return t, s, sd, sdd
+    return result.samples(study.problem, rate_hz)
+
+
+def torque_speed_comparison(study: TimingStudy, axis: int) -> Figure:
+    """One motor: the operating curves of the given profile and of the time-optimal one."""
+    problem = study.problem
+    motor = problem.motors[axis]
+    fig, axes = plt.subplots(1, 2, figsize=(11.2, 4.6), sharex=True, sharey=True)
+    extent = [1e-3, 1e-6]
+    for ax, key in zip(axes, ("given", "time_optimal"), strict=True):
+        result = _results(study)[key]
+        t, q, qd, qdd = _motion(problem, result, 1000.0)
+        dynamics = problem.machine.inverse_dynamics(
+            q, qd, qdd, drive=problem.drive, payload_kg=problem.payload_kg, check_ranges=False
+        )
+        n = str(axis + 1)
+        speed, torque = dynamics[f"w{n}"], dynamics[f"M{n}"]
+        colour = STYLES[key][0]
+        ax.plot(speed, torque, color=colour, lw=1.6, label="operating curve")
+        step = time_step_for_labels(float(t[-1]))
+        for stamp in np.arange(0.0, t[-1] + 0.5 * step, step):
+            k = min(int(np.searchsorted(t, stamp)), t.size - 1)
+            ax.plot(speed[k], torque[k], "o", color=colour, ms=3)
+            ax.annotate(
+                f"{stamp:.2f}".rstrip("0").rstrip("."),
+                (speed[k], torque[k]),
+                textcoords="offset points",
+                xytext=(3, 3),
+                fontsize=7,
+                color=colour,
+            )
+        _envelope(ax, motor)
+        extent = [max(extent[0], np.abs(speed).max()), max(extent[1], np.abs(torque).max())]
+        ax.set_title(f"{STYLES[key][2]}: {result.duration_s:.3f} s", fontsize=10)
+        ax.set_xlabel("motor speed ω [rad/s]")
+        ax.grid(True, alpha=0.3)
+        ax.axhline(0, color="0.7", lw=0.6)
+        ax.axvline(0, color="0.7", lw=0.6)
+    for ax in axes:
+        ax.set_xlim(
+            -1.1 * max(extent[0], 0.3 * motor.max_speed_rad_s), 1.1 * max(extent[0], 0.3 * motor.max_speed_rad_s)
+        )
+        ax.set_ylim(
+            -1.15 * max(extent[1], 0.3 * motor.peak_torque_nm), 1.15 * max(extent[1], 0.3 * motor.peak_torque_nm)
+        )
+    axes[0].set_ylabel("motor torque M [N·m]")
+    fig.suptitle(
+        f"M{axis + 1} ({motor.name}): as given against time-optimal (numbers: time from the start, s)", fontsize=11
+    )
+    fig.tight_layout()
+    return fig
+
+
+def design_figure(study: DesignStudy) -> Figure:
+    """Per motor, RMS and peak utilisation with the starting and the snapped drive design."""
+    problem, result = study.problem, study.result
+    fig, ax = plt.subplots(figsize=(10, 4))
+    labels = [f"M{k + 1}" for k in range(6)]
+    x = np.arange(6)
+    for offset, (name, p, colour) in enumerate(
+        (("start", result.start, "0.6"), ("snapped", result.snapped, "tab:blue"))
+    ):
+        rms = _rms_utilisations(problem, p)
+        out, _ = problem.evaluate(p, derivatives=False)
+        peak = (out[1:7] + 1.0) * problem.margin
+        ax.bar(x + (offset - 0.5) * 0.38, rms * 100, 0.36, color=colour, label=f"RMS, {name}")
+        ax.plot(x + (offset - 0.5) * 0.38, peak * 100, "v", color="k" if offset else "0.4", ms=7, label=f"peak, {name}")
+    ax.set_xticks(x, labels)
+    ax.set_ylabel("utilisation [%]")
+    ax.axhline(100, color="tab:red", lw=0.8)
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    ax.set_title("utilisation of the given motors: starting drive design against the snapped optimum", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def _rms_utilisations(problem, p) -> np.ndarray:
+    drive = problem.drive(p)
+    worst = np.zeros(6)
+    for task in problem.tasks:
+        torque = problem.machine.motor_torques(
+            task.q, task.qd, task.qdd, drive=drive, payload_kg=task.payload_kg, check=False, check_ranges=False
+        )
+        speed = drive.motor_rates(task.qd)
+        duration = float(task.t[-1] - task.t[0])
+        for i, motor in enumerate(problem.motors):
+            rms = np.sqrt(np.trapezoid(torque[:, i] ** 2, task.t) / duration)
+            mean = np.trapezoid(np.abs(speed[:, i]), task.t) / duration
+            worst[i] = max(worst[i], rms / float(motor.continuous_torque_at(np.array([mean]))[0]))
+    return worst
