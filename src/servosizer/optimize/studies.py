@@ -142,14 +142,18 @@ def timing_study(
         "trapezoidal": verify(problem, trapezoidal),
         "time_optimal": verify(problem, optimal),
     }
-    # the callback's Jacobian (compiled Jacobian kernel, chain rule) against central differences
+    # the callback's Jacobian (compiled Jacobian kernel, chain rule) against central differences,
+    # with respect to the free nodes (b_0 = b_N = 0 are fixed by the bounds)
     torque = problem.torque
     b = np.maximum(optimal.b_nodes, 0.0)
-    inner = b.copy()
-    inner[1:-1] = np.maximum(inner[1:-1], 1e-3)
-    left, right = torque.jacobian_blocks(inner)
-    dense = np.asarray(ca.densify(torque.jacobian_matrix(left, right)))
-    error = gradient_check(lambda x: torque.torques(x).reshape(-1), inner, dense)
+    b[1:-1] = np.maximum(b[1:-1], 1e-3)
+    left, right = torque.jacobian_blocks(b)
+    dense = np.asarray(ca.densify(torque.jacobian_matrix(left, right)))[:, 1:-1]
+
+    def interior(x: np.ndarray) -> np.ndarray:
+        return torque.torques(np.concatenate([[0.0], x, [0.0]])).reshape(-1)
+
+    error = gradient_check(interior, b[1:-1], dense)
     return TimingStudy(problem, given_result, triangular, trapezoidal, optimal, grid, verification, error, walls)
 
 

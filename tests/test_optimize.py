@@ -1,0 +1,93 @@
+"""Optimisation: the optimum meets every limit by the plain sizing checks, beats a grid search, the
+reported gradients equal finite differences, and the time-optimal profile beats the best trapezoid."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from servosizer.cli import main
+from servosizer.optimize.drive_design import AVAILABLE_LEADS_M, AVAILABLE_RATIOS
+from servosizer.optimize.path import LinearPath
+from servosizer.optimize.studies import design_study, timing_study
+from servosizer.sizing.catalog import load_catalog
+from servosizer.sizing.tasks import load_tasks, task_motions
+from servosizer.trajectory import TOOL_DOWN
+
+from .test_report import render_in_chromium
+
+CHOSEN = ("MI-0500", "MI-0500", "MI-0500", "LI-0100", "LI-0100", "LI-0050")
+
+
+@pytest.fixture(scope="module")
+def tasks(machine):
+    return task_motions(machine, load_tasks())
+
+
+@pytest.fixture(scope="module")
+def motors():
+    catalog = load_catalog()
+    return [catalog[n] for n in CHOSEN]
+
+
+@pytest.fixture(scope="module")
+def timing(machine, tasks, motors):
+    path = LinearPath(np.array([0.95, -0.15, 0.70]), np.array([0.80, 0.95, 1.10]), np.array(TOOL_DOWN))
+    return timing_study(machine, tasks[0], path, (4.0, 1.2), motors, intervals=40, margin=0.97, grid_points=12)
+
+
+def test_every_optimum_passes_the_sizing_checks_on_a_dense_resample(timing):
+    for key in ("triangular", "trapezoidal", "time_optimal"):
+        check = timing.verification[key]
+        assert check.passed, (key, check.utilisation)
+        assert check.samples > 1000  # 2 kHz over about a second
+        # and it is at a limit: a faster motion would break one
+        assert check.worst > 0.95, (key, check.worst)
+
+
+def test_profile_optimum_beats_the_grid_search(timing):
+    grid = timing.grid
+    assert grid.best is not None and grid.feasible > 10
+    assert timing.trapezoidal.duration_s <= grid.best.duration_s + 1e-9
+    assert timing.best_profile.duration_s <= np.nanmin(grid.durations) + 1e-9
+
+
+def test_time_optimal_is_faster_than_the_best_profile(timing):
+    gain = 1.0 - timing.optimal.duration_s / timing.best_profile.duration_s
+    assert gain > 0.05
+    assert timing.record()["time_optimal_gain_over_best_profile"] == pytest.approx(gain)
+    assert timing.optimal.solver["success"]
+
+
+def test_reported_gradients_equal_finite_differences(timing):
+    assert timing.gradient_error < 1e-6
+
+
+def test_drive_design(machine, tasks, motors):
+    study = design_study(machine, tasks, load_catalog(), motors)
+    result = study.result
+    assert result.feasible["start"] and result.feasible["continuous"] and result.feasible["snapped"]
+    assert result.objective["continuous"] <= result.objective["start"]
+    assert result.objective["continuous"] <= result.objective["snapped"] + 1e-9
+    assert result.objective["snapped"] < result.objective["start"]
+    design = result.describe(study.problem, result.snapped)
+    assert all(any(abs(v - 1e3 * lead) < 1e-9 for lead in AVAILABLE_LEADS_M) for v in design["leads_mm"])
+    assert all(any(abs(v - r) < 1e-9 for r in AVAILABLE_RATIOS) for v in design["wrist_first_stage_ratios"])
+    assert study.gradient_error < 1e-6
+    assert all(name is not None for name in study.motors_after)
+
+
+def test_optimize_command(tmp_path):
+    out = tmp_path / "optimization"
+    result = CliRunner().invoke(main, ["optimize", "--intervals", "30", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    summary = json.loads((out / "summary.json").read_text())
+    timing = summary["timing"]
+    assert timing["time_optimal"]["verified"] and timing["trapezoidal"]["verified"]
+    assert timing["time_optimal"]["duration_s"] < timing["trapezoidal"]["duration_s"]
+    assert all(timing[k]["solver"]["wall_time_s"] > 0 for k in ("triangular", "trapezoidal", "time_optimal"))
+    assert summary["drives"]["solver"]["wall_time_s"] > 0
+    render_in_chromium(out / "report.html", tmp_path, figures=1 + 6 + 1)
