@@ -674,6 +674,138 @@ def optimize(
     out.print(f"report: {target / 'report.html'} (summary.json, figures/ beside it)")
 
 
+@main.command()
+@click.argument("sweep_path", type=click.Path(dir_okay=False))
+@click.option("--scheduler", default=None, help="Address of a running Dask scheduler (default: a local cluster).")
+@click.option("--workers", default=None, type=int, help="Local worker processes (default: one per core).")
+@click.option(
+    "--out",
+    "out_dir",
+    type=click.Path(file_okay=False),
+    default="servosizer-sweep",
+    show_default=True,
+    help="Sweep directory: variants/ (one Parquet file per variant), cache/, results.parquet.",
+)
+def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: str) -> None:
+    """Size every variant of SWEEP_PATH (model parameters and their values) on Dask.
+
+    Stored variants are skipped (an interrupted sweep resumes); infeasible ones are recorded with
+    the reason. Writes results.parquet, pareto.png and summary.json in --out.
+    """
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from .report.html import png_bytes
+    from .sweep.report import pareto_figure, write_summary
+    from .sweep.run import run_sweep
+    from .sweep.variants import SweepError, load_sweep
+
+    try:
+        spec = load_sweep(sweep_path)
+        out = Path(out_dir)
+        with Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            console=Console(stderr=True),
+            transient=True,
+        ) as progress:
+            step = progress.add_task(f"sweep {spec.spec.sweep.name}", total=None)
+
+            def advance(row: dict, done: int, total: int) -> None:
+                progress.update(
+                    step,
+                    total=total,
+                    completed=done,
+                    description=f"sweep {spec.spec.sweep.name}: {row['variant']} "
+                    f"{'ok' if row['feasible'] else 'infeasible'}",
+                )
+
+            run = run_sweep(spec, out, scheduler=scheduler, workers=workers, on_result=advance)
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(out / "results.parquet")
+        figure = pareto_figure(table)
+        png = png_bytes(figure)
+        temporary = out / ".pareto.png.tmp"
+        temporary.write_bytes(png)
+        temporary.replace(out / "pareto.png")
+        summary = write_summary(out, table, run, spec.spec.sweep.name)
+    except (SweepError, ValueError, OSError) as error:
+        fail(str(error))
+        return
+    console = Console()
+    console.print(
+        f"{summary['variants']} variants ({run['evaluated_now']} evaluated now, {run['skipped_as_stored']} stored), "
+        f"{summary['feasible']} feasible, {len(summary['infeasible'])} infeasible; "
+        + (f"{run['variants_per_minute']:.1f} variants/min" if run["variants_per_minute"] else "nothing to do")
+    )
+    console.print(f"results: {out / 'results.parquet'}, {out / 'pareto.png'}, {out / 'summary.json'}")
+
+
+@main.command(name="map")
+@model_option
+@code_dir_option
+@click.option("--z", "z_m", default=0.9, show_default=True, type=float, help="Height of the map's plane (m).")
+@click.option("--x", "x_range", nargs=2, type=float, default=(0.3, 1.5), show_default=True, help="x range (m).")
+@click.option("--y", "y_range", nargs=2, type=float, default=(-0.6, 1.2), show_default=True, help="y range (m).")
+@click.option("--points", default=25, show_default=True, type=int, help="Grid points per axis.")
+@click.option("--length", default=0.2, show_default=True, type=float, help="Length of the primitive moves (m).")
+@click.option("--acceleration", default=4.0, show_default=True, type=float, help="m/s².")
+@click.option("--speed", default=1.0, show_default=True, type=float, help="Cruise speed (m/s).")
+@click.option("--payload", default=10.0, show_default=True, type=float, help="kg.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default="servosizer-map", show_default=True)
+def workspace_map_command(
+    model_path, code_dir, z_m, x_range, y_range, points, length, acceleration, speed, payload, out_dir
+) -> None:
+    """Peak and RMS torque of every motor for short moves along x, y and z, over a grid of TCP positions
+    (tool down), with unreachable, singular and out-of-range points marked. Writes map.png, map.csv,
+    summary.json."""
+    import json
+
+    from .files import write_text_atomically
+    from .report.html import png_bytes
+    from .sweep.workspace import STATUS_NAMES, Primitive, map_figure, workspace_map
+
+    machine = _load_machine(model_path, code_dir)
+    if points < 2:
+        fail("--points must be at least 2")
+    primitive = Primitive(length_m=length, acceleration_m_s2=acceleration, speed_m_s=speed, payload_kg=payload)
+    result = workspace_map(machine, np.linspace(*x_range, points), np.linspace(*y_range, points), z_m, primitive)
+    out = Path(out_dir)
+    rows = []
+    for i, y in enumerate(result.y_m):
+        for j, x in enumerate(result.x_m):
+            rows.append(
+                [f"{x!r}", f"{y!r}", f"{z_m!r}", STATUS_NAMES[int(result.status[i, j])]]
+                + [repr(float(v)) for v in result.peak_nm[i, j]]
+                + [repr(float(v)) for v in result.rms_nm[i, j]]
+            )
+    header = [
+        "x_m",
+        "y_m",
+        "z_m",
+        "status",
+        *(f"M{k}_peak_nm" for k in range(1, 7)),
+        *(f"M{k}_rms_nm" for k in range(1, 7)),
+    ]
+    write_table_atomically(out / "map.csv", header, rows)
+    figure = map_figure(result)
+    temporary = out / ".map.png.tmp"
+    temporary.write_bytes(png_bytes(figure))
+    temporary.replace(out / "map.png")
+    counts = {name: int((result.status == code).sum()) for code, name in STATUS_NAMES.items()}
+    summary = {
+        "plane_z_m": z_m,
+        "points": counts,
+        "peak_torque_max_nm": {f"M{k + 1}": float(np.nanmax(result.peak_nm[:, :, k])) for k in range(6)}
+        if counts["ok"]
+        else None,
+    }
+    write_text_atomically(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    Console().print(f"{counts}; map: {out / 'map.png'}, {out / 'map.csv'}")
+
+
 def _print_summary(console: Console, summary: dict) -> None:
     from .sizing.motor_checks import CHECK_SHORT
 

@@ -1,0 +1,155 @@
+"""One sweep variant, end to end, on whichever worker runs it: validate, build (cached), size, store.
+
+The compiled code of a geometry variant is cached by model hash under the sweep's ``cache/``; a
+variant that changes only runtime fields (drives, payload, ranges) uses the shipped code. The
+result row is written as its own Parquet file, atomically, the moment it is done, so that an
+interrupted sweep resumes with what is stored and a variant run twice (a worker died after
+writing) is still stored once.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from ..checks import KinematicsError
+from ..library import load_library
+from ..machine import Machine
+from ..model import ModelError, load_model, parse_model
+from ..sizing.catalog import load_catalog
+from ..sizing.selection import SizingError, select_motors
+from ..sizing.tasks import TaskError, load_tasks, task_motions
+from .variants import Variant
+
+
+def variant_file(out_dir: Path, variant_id: str) -> Path:
+    return out_dir / "variants" / f"{variant_id}.parquet"
+
+
+def _compiled(model, cache_dir: Path) -> tuple[Path | None, dict[str, float]]:
+    """The code directory for a model: the shipped code, or the cache (built there once)."""
+    if model.hash == load_model(None).hash:
+        return None, {}
+    target = cache_dir / model.hash
+    manifest = target / "manifest.json"
+    if manifest.exists() and json.loads(manifest.read_text()).get("model_hash") == model.hash:
+        try:
+            load_library(model, target)
+            return target, {}
+        except Exception:
+            pass
+    from servosizer_codegen import build  # the build step: only a geometry variant needs it
+
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(dir=cache_dir, prefix=f".{model.hash[:12]}-"))
+    try:
+        _, timings = build.generate(model, staging, build=True)
+        try:
+            staging.rename(target)  # atomic: another worker may have finished the same hash first
+        except OSError:
+            shutil.rmtree(staging, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return target, timings
+
+
+def evaluate_variant(
+    variant: Variant, tasks_path: str | None, catalog_path: str | None, out_dir: str
+) -> dict[str, Any]:
+    """Size the motors of one variant; infeasible variants are recorded with the reason."""
+    out = Path(out_dir)
+    started = time.perf_counter()
+    row: dict[str, Any] = {
+        "variant": variant.id,
+        "assignments": json.dumps(variant.assignments, sort_keys=True),
+        "feasible": False,
+        "reason": "",
+        "model_hash": "",
+        "generate_s": 0.0,
+        "compile_s": 0.0,
+        "evaluate_s": 0.0,
+        "worker_pid": os.getpid(),
+    }
+    for k in range(1, 7):
+        row[f"M{k}_motor"] = ""
+        row[f"M{k}_peak_torque_nm"] = float("nan")
+        row[f"M{k}_rms_torque_nm"] = float("nan")
+    row["total_rated_power_w"] = float("nan")
+    row["cycle_time_s"] = float("nan")
+    row["fastest_time_s"] = float("nan")
+    try:
+        model = parse_model(variant.model_data, f"variant {variant.id}")
+        row["model_hash"] = model.hash
+        code_dir, timings = _compiled(model, out / "cache")
+        row["generate_s"] = timings.get("derive_s", 0.0) + timings.get("generate_s", 0.0)
+        row["compile_s"] = timings.get("compile_s", 0.0)
+        evaluation = time.perf_counter()
+        machine = Machine(model, load_library(model, code_dir))
+        tasks = task_motions(machine, load_tasks(tasks_path))
+        sizing = select_motors(machine, tasks, load_catalog(catalog_path))
+        if not sizing.complete:
+            missing = [s.axis for s in sizing.selections if s.chosen is None]
+            raise SizingError(f"no catalog motor passes on {', '.join(missing)}")
+        for k, selection in enumerate(sizing.selections):
+            n = str(k + 1)
+            row[f"M{n}_motor"] = selection.chosen.motor.name
+            row[f"M{n}_peak_torque_nm"] = max(float(abs(d.result[f"M{n}"]).max()) for d in sizing.dynamics)
+            row[f"M{n}_rms_torque_nm"] = max(float(((d.result[f"M{n}"] ** 2).mean()) ** 0.5) for d in sizing.dynamics)
+        row["total_rated_power_w"] = float(sum(s.chosen.motor.rated_power_w for s in sizing.selections))
+        row["cycle_time_s"] = float(sum(d.task.duration_s for d in sizing.dynamics))
+        row["fastest_time_s"] = _fastest_time(machine, tasks_path, tasks, [s.chosen.motor for s in sizing.selections])
+        row["feasible"] = True
+        row["evaluate_s"] = time.perf_counter() - evaluation
+    except (ModelError, KinematicsError, TaskError, SizingError) as error:
+        row["reason"] = "; ".join(line.strip() for line in str(error).splitlines()) or type(error).__name__
+    row["total_s"] = time.perf_counter() - started
+    write_row(out, row)
+    return row
+
+
+def _fastest_time(machine: Machine, tasks_path: str | None, tasks, motors) -> float:
+    """The fastest trapezoid or triangle the chosen motors allow over the first task's first linear move
+    (NaN when it has none)."""
+    from ..optimize.path import LinearPath
+    from ..optimize.studies import drive_with_motors
+    from ..optimize.timing import OptimizationError, TimingProblem, fastest_profile
+
+    spec = load_tasks(tasks_path).spec.task[0]
+    linear = next((k for k, m in enumerate(spec.move) if m.type == "linear"), None)
+    if linear is None:
+        return float("nan")
+    task = tasks[0]
+    segment = task.segments[linear]
+    ends = machine.direct_kinematics(task.q[[segment.first, segment.stop - 1]], check=False)
+    path = LinearPath(ends.vector("tcp_")[0], ends.vector("tcp_")[1], ends.rotation()[0])
+    problem = TimingProblem(
+        machine, path, motors, drive_with_motors(machine, motors), float(task.payload_kg[0]), 30, 0.97
+    )
+    try:
+        return min(fastest_profile(problem, kind).duration_s for kind in ("triangular", "trapezoidal"))
+    except OptimizationError:
+        return float("nan")
+
+
+def write_row(out: Path, row: dict[str, Any]) -> None:
+    """One variant's row as its own Parquet file, written to a temporary name and renamed."""
+    path = variant_file(out, row["variant"])
+    path.parent.mkdir(parents=True, exist_ok=True)
+    table = pa.Table.from_pylist([row])
+    descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    os.close(descriptor)
+    try:
+        pq.write_table(table, temporary)
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,108 @@
+"""Sweeps on a real Dask cluster (loopback): a killed worker, resuming, infeasible and cached
+geometry variants; workspace maps against direct calls."""
+
+from __future__ import annotations
+
+import os
+import signal
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from servosizer.sweep.evaluate import evaluate_variant, variant_file
+from servosizer.sweep.run import run_sweep
+from servosizer.sweep.variants import SweepError, load_sweep
+from servosizer.sweep.workspace import OK, Primitive, evaluate_point, workspace_map
+
+from .conftest import ROOT
+
+LEADS = ROOT / "tests/data/sweep-leads.toml"
+
+
+def test_variants_and_refusals(tmp_path):
+    sweep = load_sweep(LEADS)
+    variants = sweep.variants()
+    assert len(variants) == 6 and len({v.id for v in variants}) == 6
+    assert variants[0].model_data["drives"]["screws"]["lead_m"] == [0.005, 0.005, 0.005]
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[sweep]\nname = "x"\n[[parameter]]\npath = "drives.screws.pitch"\nvalues = [1]\n')
+    with pytest.raises(SweepError, match=r"parameter\[0\].*'drives.screws.pitch' names no field"):
+        load_sweep(bad).variants()
+    bad.write_text('[sweep]\nname = "x"\n[[parameter]]\npath = "drives"\nvalues = []\n')
+    with pytest.raises(SweepError, match="parameter"):
+        load_sweep(bad)
+
+
+def test_a_killed_worker_loses_nothing_and_a_rerun_skips_what_is_stored(tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    sweep = load_sweep(LEADS)
+    out = tmp_path / "sweep"
+    killed = []
+    with (
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, host="127.0.0.1"
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        pids = list(client.run(os.getpid).values())
+
+        def kill_one(row, done, total):
+            if not killed:
+                victim = next(p for p in pids if p != row["worker_pid"])  # one still working on a variant
+                os.kill(victim, signal.SIGKILL)
+                killed.append(victim)
+
+        run = run_sweep(sweep, out, client=client, on_result=kill_one)
+    assert killed
+    assert run["evaluated_now"] == 6
+    table = pq.read_table(out / "results.parquet").to_pylist()
+    ids = [r["variant"] for r in table]
+    assert sorted(ids) == sorted(v.id for v in sweep.variants())  # every variant exactly once
+    assert all(r["feasible"] for r in table)
+    # resume: nothing to do; drop one stored variant and only that one runs again
+    assert run_sweep(sweep, out, client=None)["evaluated_now"] == 0
+    variant_file(out, ids[0]).unlink()
+    again = run_sweep(sweep, out, workers=1)
+    assert again["evaluated_now"] == 1 and again["skipped_as_stored"] == 5 and again["rows"] == 6
+
+
+def test_geometry_variants_infeasible_recorded_and_built_once(tmp_path):
+    spec = tmp_path / "pivot.toml"
+    spec.write_text(
+        '[sweep]\nname = "pivot"\n[[parameter]]\npath = "points.E_world_m"\n'
+        "values = [[0.0, -0.66, 0.25], [0.0, -0.1, 0.25]]\n"
+    )
+    sweep = load_sweep(spec)
+    good, impossible = sweep.variants()
+    out = tmp_path / "out"
+    row = evaluate_variant(impossible, None, None, str(out))
+    assert not row["feasible"]
+    assert "ranges.s1_m" in row["reason"] and "home pose" in row["reason"], row["reason"]
+    first = evaluate_variant(good, None, None, str(out))
+    assert first["feasible"], first["reason"]
+    assert first["compile_s"] > 0 and (out / "cache" / first["model_hash"] / "manifest.json").exists()
+    second = evaluate_variant(good, None, None, str(out))  # the same variant again: no rebuild
+    assert second["compile_s"] == 0 and second["generate_s"] == 0
+    assert second["M1_motor"] == first["M1_motor"]
+    assert pq.read_table(variant_file(out, good.id)).num_rows == 1
+
+
+def test_map_values_agree_with_direct_calls(machine):
+    primitive = Primitive(length_m=0.15, rate_hz=400.0)
+    result = workspace_map(machine, np.linspace(0.6, 1.1, 3), np.linspace(-0.2, 0.5, 3), 0.9, primitive)
+    assert (result.status == OK).sum() >= 3
+    for i, y in enumerate(result.y_m):
+        for j, x in enumerate(result.x_m):
+            if result.status[i, j] != OK:
+                assert np.isnan(result.peak_nm[i, j]).all()
+                continue
+            peaks = []
+            for move in primitive.moves(np.array([x, y, 0.9])):
+                motion = move.actuator_motion(machine, primitive.rate_hz)
+                torque = machine.motor_torques(motion.q, motion.qd, motion.qdd, payload_kg=primitive.payload_kg)
+                peaks.append(np.abs(torque).max(axis=0))
+            np.testing.assert_allclose(result.peak_nm[i, j], np.max(peaks, axis=0), rtol=1e-14)
+    status, _, _ = evaluate_point(machine, primitive, np.array([3.0, 3.0, 0.9]))
+    assert status != OK
