@@ -9,6 +9,7 @@ writing) is still stored once.
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import shutil
@@ -35,9 +36,20 @@ def variant_file(out_dir: Path, variant_id: str) -> Path:
 
 
 def _compiled(model, cache_dir: Path) -> tuple[Path | None, dict[str, float]]:
-    """The code directory for a model: the shipped code, or the cache (built there once)."""
+    """The code directory for a model: the shipped code, or the cache (built there once: workers
+    that need the same model wait on a lock file for the one that builds it)."""
     if model.hash == load_model(None).hash:
         return None, {}
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    with open(cache_dir / f".{model.hash}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            return _build_once(model, cache_dir)
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
+def _build_once(model, cache_dir: Path) -> tuple[Path, dict[str, float]]:
     target = cache_dir / model.hash
     manifest = target / "manifest.json"
     if manifest.exists() and json.loads(manifest.read_text()).get("model_hash") == model.hash:

@@ -39,12 +39,15 @@ def pareto_figure(table: pa.Table) -> Figure:
         ax.scatter(fastest[~front], power[~front], color="0.6", s=25, label="variant")
         order = np.argsort(fastest[front])
         ax.plot(fastest[front][order], power[front][order], "o-", color="tab:red", label="Pareto front")
+        labels: dict[tuple[float, float], list[str]] = {}
         for r, t, w in zip(np.array(feasible, dtype=object)[front], fastest[front], power[front], strict=True):
-            ax.annotate(r["variant"][:6], (t, w), textcoords="offset points", xytext=(4, 4), fontsize=7)
+            labels.setdefault((round(float(t), 6), float(w)), []).append(r["variant"][:6])
+        for (t, w), names in labels.items():
+            ax.annotate(", ".join(names), (t, w), textcoords="offset points", xytext=(4, 4), fontsize=7)
     infeasible = len(rows) - len([r for r in rows if r["feasible"]])
     ax.set_xlabel("fastest move the chosen motors allow [s]")
     ax.set_ylabel("total rated power of the six motors [W]")
-    ax.set_title(f"{len(rows)} variants, {infeasible} infeasible", fontsize=10)
+    ax.set_title(f"{len(rows)} variants, {infeasible} infeasible (labels: variant ids in results.parquet)", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
