@@ -461,7 +461,7 @@ def simulate(
     from .simulation.simulate import IntegratorSettings, SimulationError
     from .simulation.simulate import simulate as run_simulation
     from .sizing.catalog import CatalogError, load_catalog
-    from .sizing.selection import SizingError, select_motors, transmission_inertia
+    from .sizing.selection import SizingError, transmission_inertia
     from .sizing.tasks import TaskError, load_tasks, task_motions
 
     machine = _load_machine(model_path, code_dir)
@@ -476,22 +476,8 @@ def simulate(
         ) as progress:
             step = progress.add_task("sampling the tasks")
             tasks = task_motions(machine, task_file)
-            if motors is None:
-                progress.update(step, description="choosing the motors (servosizer size)")
-                sizing = select_motors(machine, tasks, catalog)
-                if not sizing.complete:
-                    fail("no catalog motor passes on some axis; name the motors with --motors")
-                chosen = [s.chosen.motor for s in sizing.selections]
-                motors_from = f"chosen by the sizing of these tasks against {catalog.source}"
-            else:
-                names = [name.strip() for name in motors.split(",")]
-                if len(names) != 6:
-                    raise ValueError(f"--motors takes six names M1,...,M6, got {len(names)}: {motors!r}")
-                try:
-                    chosen = [catalog[name] for name in names]
-                except KeyError as error:
-                    raise ValueError(f"--motors: {error.args[0]}") from None
-                motors_from = f"given on the command line, from {catalog.source}"
+            progress.update(step, description="choosing the motors")
+            chosen, motors_from = _choose_motors(machine, tasks, catalog, motors)
             drive = DriveParameters.from_model(machine.model)
             rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in chosen])
             drive = drive.with_(rotor_inertia_kg_m2=tuple(rotors))
@@ -591,7 +577,7 @@ def optimize(
     from .optimize.timing import OptimizationError
     from .report.bundle import optimization_files, write_directory_atomically
     from .sizing.catalog import CatalogError, load_catalog
-    from .sizing.selection import SizingError, select_motors
+    from .sizing.selection import SizingError
     from .sizing.tasks import TaskError, load_tasks, task_motions
 
     machine = _load_machine(model_path, code_dir)
@@ -604,22 +590,8 @@ def optimize(
         ) as progress:
             step = progress.add_task("sampling the tasks")
             tasks = task_motions(machine, task_file)
-            if motors is None:
-                progress.update(step, description="choosing the motors (servosizer size)")
-                sizing = select_motors(machine, tasks, catalog)
-                if not sizing.complete:
-                    raise ValueError("no catalog motor passes on some axis; name the motors with --motors")
-                chosen = [s.chosen.motor for s in sizing.selections]
-                motors_from = f"chosen by the sizing of these tasks against {catalog.source}"
-            else:
-                names = [name.strip() for name in motors.split(",")]
-                if len(names) != 6:
-                    raise ValueError(f"--motors takes six names M1,...,M6, got {len(names)}: {motors!r}")
-                try:
-                    chosen = [catalog[name] for name in names]
-                except KeyError as error:
-                    raise ValueError(f"--motors: {error.args[0]}") from None
-                motors_from = f"given on the command line, from {catalog.source}"
+            progress.update(step, description="choosing the motors")
+            chosen, motors_from = _choose_motors(machine, tasks, catalog, motors)
             timing = design = None
             if study in ("both", "timing"):
                 spec, task = task_file.spec.task[0], tasks[0]
@@ -804,6 +776,27 @@ def workspace_map_command(
     }
     write_text_atomically(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     Console().print(f"{counts}; map: {out / 'map.png'}, {out / 'map.csv'}")
+
+
+def _choose_motors(machine: Machine, tasks: list, catalog, motors: str | None) -> tuple[list, str]:
+    """The six motors of a study: named by --motors, or those `servosizer size` chooses for the tasks."""
+    from .sizing.selection import select_motors
+
+    if motors is None:
+        sizing = select_motors(machine, tasks, catalog)
+        if not sizing.complete:
+            raise ValueError("no catalog motor passes on some axis; name the motors with --motors")
+        return [
+            s.chosen.motor for s in sizing.selections
+        ], f"chosen by the sizing of these tasks against {catalog.source}"
+    names = [name.strip() for name in motors.split(",")]
+    if len(names) != 6:
+        raise ValueError(f"--motors takes six names M1,...,M6, got {len(names)}: {motors!r}")
+    try:
+        chosen = [catalog[name] for name in names]
+    except KeyError as error:
+        raise ValueError(f"--motors: {error.args[0]}") from None
+    return chosen, f"given on the command line, from {catalog.source}"
 
 
 def _print_summary(console: Console, summary: dict) -> None:
