@@ -43,7 +43,9 @@ def test_report_directory(report):
     assert {p.name for p in out.iterdir()} == {"report.html", "summary.json", "samples.csv", "figures"}
     figures = sorted(p.name for p in (out / "figures").iterdir())
     assert len(figures) == 1 + 6 + 2 * 2
-    assert "MI-0500" in output or "LI-" in output  # the summary goes to stdout too
+    summary = json.loads((out / "summary.json").read_text())
+    for name, record in summary["axes"].items():  # the summary goes to stdout too
+        assert any(name in line and record["motor"] in line for line in output.splitlines()), name
     assert "warning" in output and "beta" in output
 
 

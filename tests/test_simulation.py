@@ -10,11 +10,10 @@ import pytest
 from click.testing import CliRunner
 
 from servosizer.cli import main
-from servosizer.drives import DriveParameters
 from servosizer.simulation.controllers import Gains
 from servosizer.simulation.simulate import IntegratorSettings, Reference, simulate
 from servosizer.sizing.catalog import load_catalog
-from servosizer.sizing.selection import transmission_inertia
+from servosizer.sizing.selection import drive_for_motors
 from servosizer.sizing.tasks import load_tasks, task_motions
 
 from .test_report import render_in_chromium
@@ -30,9 +29,7 @@ def trapezoid(machine):
 def motors_and_drive(machine, names):
     catalog = load_catalog()
     motors = [catalog[n] for n in names]
-    rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in motors])
-    drive = DriveParameters.from_model(machine.model).with_(rotor_inertia_kg_m2=tuple(rotors))
-    return motors, drive
+    return motors, drive_for_motors(machine, motors)
 
 
 def test_reference_interpolates_the_task_exactly_at_its_samples(trapezoid):

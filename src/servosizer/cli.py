@@ -12,7 +12,6 @@ from rich.console import Console
 from rich.table import Table as RichTable
 
 from .checks import KinematicsError
-from .drives import DriveParameters
 from .library import StaleCodeError
 from .machine import POSE_NAMES, Q_NAMES, Machine, default_code_dir
 from .model import ModelError, load_model
@@ -461,7 +460,7 @@ def simulate(
     from .simulation.simulate import IntegratorSettings, SimulationError
     from .simulation.simulate import simulate as run_simulation
     from .sizing.catalog import CatalogError, load_catalog
-    from .sizing.selection import SizingError, transmission_inertia
+    from .sizing.selection import SizingError, drive_for_motors
     from .sizing.tasks import TaskError, load_tasks, task_motions
 
     machine = _load_machine(model_path, code_dir)
@@ -478,9 +477,7 @@ def simulate(
             tasks = task_motions(machine, task_file)
             progress.update(step, description="choosing the motors")
             chosen, motors_from = _choose_motors(machine, tasks, catalog, motors)
-            drive = DriveParameters.from_model(machine.model)
-            rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in chosen])
-            drive = drive.with_(rotor_inertia_kg_m2=tuple(rotors))
+            drive = drive_for_motors(machine, chosen)
             results = []
             for task in tasks:
                 progress.update(step, description=f"simulating {task.name} ({task.duration_s:.2f} s)")
@@ -572,7 +569,7 @@ def optimize(
     sizing checks, a grid search and finite differences. Writes report.html, figures/, summary.json."""
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
-    from .optimize.path import LinearPath
+    from .optimize.path import first_linear_move
     from .optimize.studies import design_study, timing_study
     from .optimize.timing import OptimizationError
     from .report.bundle import optimization_files, write_directory_atomically
@@ -594,19 +591,14 @@ def optimize(
             chosen, motors_from = _choose_motors(machine, tasks, catalog, motors)
             timing = design = None
             if study in ("both", "timing"):
-                spec, task = task_file.spec.task[0], tasks[0]
-                linear = next((k for k, m in enumerate(spec.move) if m.type == "linear"), None)
-                if linear is None:
-                    raise ValueError(f"{task_file.source}: task {spec.name!r} has no linear move to time")
-                segment = task.segments[linear]
-                ends = machine.direct_kinematics(task.q[[segment.first, segment.stop - 1]], check=False)
-                tcp = ends.vector("tcp_")
-                path = LinearPath(tcp[0], tcp[1], ends.rotation()[0])
-                move = spec.move[linear]
+                found = first_linear_move(machine, task_file, tasks[0])
+                if found is None:
+                    raise ValueError(f"{task_file.source}: task {tasks[0].name!r} has no linear move to time")
+                path, move = found
                 progress.update(step, description="timing: fastest triangle, trapezoid, time-optimal, grid search")
                 timing = timing_study(
                     machine,
-                    task,
+                    tasks[0],
                     path,
                     (move.acceleration_m_s2, move.speed_m_s),
                     chosen,
@@ -666,6 +658,7 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from .files import write_bytes_atomically
     from .report.html import png_bytes
     from .sweep.report import pareto_figure, write_summary
     from .sweep.run import run_sweep
@@ -697,11 +690,7 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
         import pyarrow.parquet as pq
 
         table = pq.read_table(out / "results.parquet")
-        figure = pareto_figure(table)
-        png = png_bytes(figure)
-        temporary = out / ".pareto.png.tmp"
-        temporary.write_bytes(png)
-        temporary.replace(out / "pareto.png")
+        write_bytes_atomically(out / "pareto.png", png_bytes(pareto_figure(table)))
         summary = write_summary(out, table, run, spec.spec.sweep.name)
     except (SweepError, ValueError, OSError) as error:
         fail(str(error))
@@ -735,7 +724,7 @@ def workspace_map_command(
     summary.json."""
     import json
 
-    from .files import write_text_atomically
+    from .files import write_bytes_atomically, write_text_atomically
     from .report.html import png_bytes
     from .sweep.workspace import STATUS_NAMES, Primitive, map_figure, workspace_map
 
@@ -762,10 +751,7 @@ def workspace_map_command(
         *(f"M{k}_rms_nm" for k in range(1, 7)),
     ]
     write_table_atomically(out / "map.csv", header, rows)
-    figure = map_figure(result)
-    temporary = out / ".map.png.tmp"
-    temporary.write_bytes(png_bytes(figure))
-    temporary.replace(out / "map.png")
+    write_bytes_atomically(out / "map.png", png_bytes(map_figure(result)))
     counts = {name: int((result.status == code).sum()) for code, name in STATUS_NAMES.items()}
     summary = {
         "plane_z_m": z_m,

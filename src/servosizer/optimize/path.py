@@ -14,6 +14,7 @@ import numpy as np
 from ..drives import DriveParameters
 from ..machine import Machine
 from ..names import Q_NAMES
+from ..sizing.tasks import TaskFile, TaskMotion
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,18 @@ class LinearPath:
         for k in (3, 5):
             q[:, k] = np.unwrap(q[:, k])
         return PathGeometry(s_m, q, result.vector("qd_", Q_NAMES), result.vector("qdd_", Q_NAMES))
+
+
+def first_linear_move(machine: Machine, task_file: TaskFile, motion: TaskMotion):
+    """The first task's first linear move as a :class:`LinearPath`, with its move spec (None if it has none)."""
+    spec = task_file.spec.task[0]
+    index = next((k for k, m in enumerate(spec.move) if m.type == "linear"), None)
+    if index is None:
+        return None
+    segment = motion.segments[index]
+    ends = machine.direct_kinematics(motion.q[[segment.first, segment.stop - 1]], check=False)
+    tcp = ends.vector("tcp_")
+    return LinearPath(tcp[0], tcp[1], ends.rotation()[0]), spec.move[index]
 
 
 @dataclass(frozen=True)

@@ -12,21 +12,14 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from ..drives import DriveParameters
 from ..machine import Machine
 from ..sizing.catalog import Catalog, Motor
-from ..sizing.selection import select_motors, transmission_inertia
+from ..sizing.selection import drive_for_motors, select_motors
 from ..sizing.tasks import TaskMotion
 from .drive_design import DesignProblem, optimise_drives
 from .path import LinearPath
 from .timing import TimingProblem, TimingResult, fastest_profile, time_optimal
 from .verify import GridSearch, grid_search, verify
-
-
-def drive_with_motors(machine: Machine, motors: list[Motor], base: DriveParameters | None = None) -> DriveParameters:
-    base = base or DriveParameters.from_model(machine.model)
-    rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in motors])
-    return base.with_(rotor_inertia_kg_m2=tuple(rotors))
 
 
 def gradient_check(function, x: np.ndarray, jacobian: np.ndarray, step: float = 1e-6) -> float:
@@ -108,7 +101,7 @@ def timing_study(
 ) -> TimingStudy:
     """Fastest triangle, trapezoid and time-optimal profile along ``path`` for ``motors``."""
     payload = float(task.payload_kg[0])
-    problem = TimingProblem(machine, path, motors, drive_with_motors(machine, motors), payload, intervals, margin)
+    problem = TimingProblem(machine, path, motors, drive_for_motors(machine, motors), payload, intervals, margin)
     walls: dict[str, float] = {}
     started = time.perf_counter()
     triangular = fastest_profile(problem, "triangular")
@@ -185,7 +178,7 @@ class DesignStudy:
 def design_study(machine: Machine, tasks: list[TaskMotion], catalog: Catalog, motors: list[Motor]) -> DesignStudy:
     """Leads and wrist ratios minimising the summed RMS utilisation of ``motors``; then select again."""
     started = time.perf_counter()
-    problem = DesignProblem(machine, tasks, motors, drive_with_motors(machine, motors))
+    problem = DesignProblem(machine, tasks, motors, drive_for_motors(machine, motors))
     result = optimise_drives(problem)
     _, jacobian = problem.evaluate(result.continuous)
     error = gradient_check(lambda p: problem.evaluate(p, derivatives=False)[0], result.continuous, jacobian)

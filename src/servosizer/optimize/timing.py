@@ -240,8 +240,8 @@ class TimingProblem:
         return float(np.sum(2.0 * self.ds / np.maximum(root[:-1] + root[1:], 1e-300)))
 
     def constraint_function(self) -> ca.Function:
-        """(b, tau) -> (g, T) in SX: g <= 0 scaled to the limits (peak torque at every point and motor,
-        RMS per motor); T the duration.
+        """(b, tau) -> g in SX: g <= 0 scaled to the limits (peak torque at every point and motor,
+        RMS per motor).
 
         At the two rest points (start and end) the smooth friction of the NLP is zero while the
         paper's rule gives Mt0 in the direction of the acceleration: Mt0 is added there.
@@ -279,14 +279,13 @@ class TimingProblem:
             integral = ca.sum1(ca.mtimes(ca.DM(simpson).T, squares).T * dt)
             g.append(integral / total / s1**2 - 1.0)
         tau_flat = ca.reshape(tau, -1, 1)
-        return ca.Function("timing_constraints", [b, tau_flat], [ca.vertcat(*g), total], ["b", "tau"], ["g", "T"])
+        return ca.Function("timing_constraints", [b, tau_flat], [ca.vertcat(*g)], ["b", "tau"], ["g"])
 
-    def constraints(self, b: ca.MX) -> tuple[ca.MX, ca.MX]:
-        """g <= 0 and the duration, for symbolic b: the compiled torques inside the SX constraint map."""
+    def constraints(self, b: ca.MX) -> ca.MX:
+        """g <= 0 for symbolic b: the compiled torques inside the SX constraint map."""
         if not hasattr(self, "_constraints"):
             self._constraints = self.constraint_function()
-        g, total = self._constraints(b, self.torque(b))
-        return g, total
+        return self._constraints(b, self.torque(b))
 
 
 @dataclass
@@ -319,7 +318,7 @@ def _duration_mx(problem: TimingProblem, b: ca.MX) -> ca.MX:
 
 
 def _solve(problem: TimingProblem, x: ca.MX, b: ca.MX, x0: np.ndarray, lbx, ubx, extra_g=None) -> tuple:
-    g, _ = problem.constraints(b)
+    g = problem.constraints(b)
     total = _duration_mx(problem, b)  # apart from the torques: its gradient needs no dynamics
     constraints = [g] if extra_g is None else [g, extra_g]
     gg = ca.vertcat(*constraints)

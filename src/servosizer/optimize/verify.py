@@ -32,7 +32,7 @@ class Verification:
         return max(u for checks in self.utilisation.values() for u in checks.values())
 
 
-def _motion(problem: TimingProblem, result: TimingResult, rate_hz: float):
+def motion_of(problem: TimingProblem, result: TimingResult, rate_hz: float):
     """t, q, qd, qdd of a timing result: the exact profile for a trapezoid or triangle, the NLP's
     piecewise-constant path acceleration for the time-optimal one."""
     path = problem.path
@@ -54,7 +54,7 @@ def _motion(problem: TimingProblem, result: TimingResult, rate_hz: float):
 
 def verify(problem: TimingProblem, result: TimingResult, rate_hz: float = 2000.0) -> Verification:
     """Peak torque, speed and RMS checks of every motor (the paper's sign-rule friction) at ``rate_hz``."""
-    t, q, qd, qdd = _motion(problem, result, rate_hz)
+    t, q, qd, qdd = motion_of(problem, result, rate_hz)
     machine = problem.machine
     dynamics = machine.inverse_dynamics(
         q, qd, qdd, drive=problem.drive, payload_kg=problem.payload_kg, check_ranges=False

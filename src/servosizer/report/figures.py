@@ -33,7 +33,7 @@ def time_step_for_labels(duration_s: float, labels: int = 10) -> float:
     return 10.0 ** (exponent + 1)
 
 
-def _envelope(ax, motor: Motor, alpha: float = 1.0) -> None:
+def draw_envelope(ax, motor: Motor, alpha: float = 1.0) -> None:
     """The motor's S1 and peak curves in all four quadrants."""
     for field, style, label in (
         ("continuous_curve_rpm_nm", "-", "S1 (continuous)"),
@@ -63,7 +63,7 @@ def torque_speed_figure(sizing: Sizing, axis: int) -> Figure:
     for panel, (ax, dynamics) in enumerate(zip(axes[0], tasks, strict=True)):
         _operating_curve(ax, dynamics, axis, TASK_COLOURS[panel % len(TASK_COLOURS)])
         if chosen is not None:
-            _envelope(ax, chosen.motor)
+            draw_envelope(ax, chosen.motor)
         ax.set_title(f"{dynamics.task.name}", fontsize=10)
         ax.set_xlabel("motor speed ω [rad/s]")
         ax.axhline(0.0, color="0.7", lw=0.6)

@@ -11,8 +11,10 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..optimize.studies import DesignStudy, TimingStudy
-from ..optimize.verify import _motion
-from .figures import _envelope, time_step_for_labels
+from ..optimize.verify import motion_of
+from ..sizing.motor_checks import rms, time_average
+from ..trajectory import Profile, sample_times
+from .figures import draw_envelope, time_step_for_labels
 
 STYLES = {
     "given": ("0.45", "--", "as given"),
@@ -55,13 +57,9 @@ def speed_profile_figure(study: TimingStudy) -> Figure:
 
 def _path_samples(study: TimingStudy, result, rate_hz: float = 1000.0):
     if result.kind in ("trapezoidal", "triangular"):
-        from ..trajectory import Profile
-
         profile = Profile(
             study.problem.path.length_m, result.parameters["acceleration_m_s2"], result.parameters.get("speed_m_s")
         )
-        from ..trajectory import sample_times
-
         t = sample_times(profile.duration, rate_hz)
         s, sd, sdd = profile.evaluate(t)
         return t, s, sd, sdd
@@ -76,7 +74,7 @@ def torque_speed_comparison(study: TimingStudy, axis: int) -> Figure:
     extent = [1e-3, 1e-6]
     for ax, key in zip(axes, ("given", "time_optimal"), strict=True):
         result = _results(study)[key]
-        t, q, qd, qdd = _motion(problem, result, 1000.0)
+        t, q, qd, qdd = motion_of(problem, result, 1000.0)
         dynamics = problem.machine.inverse_dynamics(
             q, qd, qdd, drive=problem.drive, payload_kg=problem.payload_kg, check_ranges=False
         )
@@ -96,7 +94,7 @@ def torque_speed_comparison(study: TimingStudy, axis: int) -> Figure:
                 fontsize=7,
                 color=colour,
             )
-        _envelope(ax, motor)
+        draw_envelope(ax, motor)
         extent = [max(extent[0], np.abs(speed).max()), max(extent[1], np.abs(torque).max())]
         ax.set_title(f"{STYLES[key][2]}: {result.duration_s:.3f} s", fontsize=10)
         ax.set_xlabel("motor speed ω [rad/s]")
@@ -150,9 +148,8 @@ def _rms_utilisations(problem, p) -> np.ndarray:
             task.q, task.qd, task.qdd, drive=drive, payload_kg=task.payload_kg, check=False, check_ranges=False
         )
         speed = drive.motor_rates(task.qd)
-        duration = float(task.t[-1] - task.t[0])
         for i, motor in enumerate(problem.motors):
-            rms = np.sqrt(np.trapezoid(torque[:, i] ** 2, task.t) / duration)
-            mean = np.trapezoid(np.abs(speed[:, i]), task.t) / duration
-            worst[i] = max(worst[i], rms / float(motor.continuous_torque_at(np.array([mean]))[0]))
+            mean = time_average(task.t, np.abs(speed[:, i]))
+            s1 = float(motor.continuous_torque_at(np.array([mean]))[0])
+            worst[i] = max(worst[i], rms(task.t, torque[:, i]) / s1)
     return worst

@@ -10,7 +10,8 @@ import numpy as np
 from .. import __version__
 from ..machine import Machine
 from ..names import Q_NAMES
-from ..simulation.simulate import SimulationResult, rms
+from ..simulation.simulate import SimulationResult
+from ..sizing.motor_checks import rms
 
 
 def simulation_record(result: SimulationResult) -> dict[str, Any]:
@@ -25,14 +26,14 @@ def simulation_record(result: SimulationResult) -> dict[str, Any]:
         "duration_s": duration,
         "samples": int(t.size),
         "tcp_error_peak_m": float(result.tcp_error_m.max()),
-        "tcp_error_rms_m": rms(result.tcp_error_m, t),
+        "tcp_error_rms_m": rms(t, result.tcp_error_m),
         "orientation_error_peak_rad": float(result.orientation_error_rad.max()),
         "coordinate_error_peak": {name: float(np.abs(error[:, k]).max()) for k, name in enumerate(Q_NAMES)},
         "motors": {
             f"M{k + 1}": {
                 "motor": result.motors[k],
                 "peak_torque_nm": float(np.abs(result.torque_nm[:, k]).max()),
-                "rms_torque_nm": rms(result.torque_nm[:, k], t),
+                "rms_torque_nm": rms(t, result.torque_nm[:, k]),
                 "peak_speed_rad_s": float(np.abs(result.motor_speed_rad_s[:, k]).max()),
                 "saturation_time_s": float(saturation[k]),
                 "saturation_events_s": [list(event) for event in events[k]],

@@ -12,7 +12,7 @@ import numpy as np
 from .. import __version__
 from ..machine import Machine
 from ..names import Q_NAMES
-from ..sizing.motor_checks import CHECK_TITLES, CHECKS, NOT_CHECKED, CheckResult
+from ..sizing.motor_checks import CHECK_TITLES, CHECKS, NOT_CHECKED, CheckResult, rms
 from ..sizing.selection import AXES, Candidate, Sizing
 
 
@@ -59,10 +59,7 @@ def axis_figures(sizing: Sizing, axis: int) -> dict[str, float]:
     n = str(axis + 1)
     peak_torque = max(float(np.abs(d.result[f"M{n}"]).max()) for d in sizing.dynamics)
     peak_worst = max(float((np.abs(d.result[f"M{n}"]) + d.result[f"band{n}"]).max()) for d in sizing.dynamics)
-    rms_torque = max(
-        math.sqrt(float(np.trapezoid(d.result[f"M{n}"] ** 2, d.task.t)) / max(d.task.duration_s, 1e-300))
-        for d in sizing.dynamics
-    )
+    rms_torque = max(rms(d.task.t, d.result[f"M{n}"]) for d in sizing.dynamics)
     peak_speed = max(float(np.abs(d.result[f"w{n}"]).max()) for d in sizing.dynamics)
     return {
         "peak_torque_nm": peak_torque,

@@ -10,7 +10,6 @@ acceleration matched at every sample), so its derivatives are consistent at any 
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -260,8 +259,3 @@ def simulate(
         wall_time_s=wall,
         motors=[m.name for m in motors],
     )
-
-
-def rms(values: np.ndarray, t: np.ndarray) -> float:
-    duration = float(t[-1] - t[0])
-    return math.sqrt(float(np.trapezoid(values**2, t)) / duration) if duration > 0 else float(np.abs(values).max())

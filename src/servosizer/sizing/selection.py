@@ -147,6 +147,13 @@ def transmission_inertia(machine: Machine) -> np.ndarray:
     return np.array(drives.screws.transmission_inertia_kg_m2 + drives.wrist.transmission_inertia_kg_m2)
 
 
+def drive_for_motors(machine: Machine, motors: list[Motor], base: DriveParameters | None = None) -> DriveParameters:
+    """``base`` (default: the model's drives) with J = transmission + each motor's rotor inertia."""
+    base = base or DriveParameters.from_model(machine.model)
+    rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in motors])
+    return base.with_(rotor_inertia_kg_m2=tuple(rotors))
+
+
 def evaluate_task(
     machine: Machine, task: TaskMotion, drive: DriveParameters, options: SizingOptions, transmission: np.ndarray
 ) -> TaskDynamics:

@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..checks import KinematicsError
 from ..machine import Machine
-from ..names import JOINT_NAMES, Q_NAMES
+from ..names import Q_NAMES
 from ..trajectory import ActuatorMotion, LinearMove, PointToPointMove, sample_times
 from ..validation import parse_toml, read_toml, validate
 
@@ -373,4 +373,4 @@ def _continue_wrist(q: np.ndarray, previous: np.ndarray) -> None:
         )
 
 
-__all__ = ["JOINT_NAMES", "Segment", "TaskError", "TaskFile", "TaskMotion", "load_tasks", "task_motions"]
+__all__ = ["Segment", "TaskError", "TaskFile", "TaskMotion", "load_tasks", "task_motions"]

@@ -26,8 +26,9 @@ from ..library import load_library
 from ..machine import Machine
 from ..model import ModelError, load_model, parse_model
 from ..sizing.catalog import load_catalog
-from ..sizing.selection import SizingError, select_motors
-from ..sizing.tasks import TaskError, load_tasks, task_motions
+from ..sizing.motor_checks import rms
+from ..sizing.selection import SizingError, drive_for_motors, select_motors
+from ..sizing.tasks import TaskError, TaskFile, load_tasks, task_motions
 from .variants import Variant
 
 
@@ -106,7 +107,8 @@ def evaluate_variant(
         row["compile_s"] = timings.get("compile_s", 0.0)
         evaluation = time.perf_counter()
         machine = Machine(model, load_library(model, code_dir))
-        tasks = task_motions(machine, load_tasks(tasks_path))
+        task_file = load_tasks(tasks_path)
+        tasks = task_motions(machine, task_file)
         sizing = select_motors(machine, tasks, load_catalog(catalog_path))
         if not sizing.complete:
             missing = [s.axis for s in sizing.selections if s.chosen is None]
@@ -115,10 +117,10 @@ def evaluate_variant(
             n = str(k + 1)
             row[f"M{n}_motor"] = selection.chosen.motor.name
             row[f"M{n}_peak_torque_nm"] = max(float(abs(d.result[f"M{n}"]).max()) for d in sizing.dynamics)
-            row[f"M{n}_rms_torque_nm"] = max(float(((d.result[f"M{n}"] ** 2).mean()) ** 0.5) for d in sizing.dynamics)
+            row[f"M{n}_rms_torque_nm"] = max(rms(d.task.t, d.result[f"M{n}"]) for d in sizing.dynamics)
         row["total_rated_power_w"] = float(sum(s.chosen.motor.rated_power_w for s in sizing.selections))
         row["cycle_time_s"] = float(sum(d.task.duration_s for d in sizing.dynamics))
-        row["fastest_time_s"] = _fastest_time(machine, tasks_path, tasks, [s.chosen.motor for s in sizing.selections])
+        row["fastest_time_s"] = _fastest_time(machine, task_file, tasks, [s.chosen.motor for s in sizing.selections])
         row["feasible"] = True
         row["evaluate_s"] = time.perf_counter() - evaluation
     except (ModelError, KinematicsError, TaskError, SizingError) as error:
@@ -128,24 +130,17 @@ def evaluate_variant(
     return row
 
 
-def _fastest_time(machine: Machine, tasks_path: str | None, tasks, motors) -> float:
+def _fastest_time(machine: Machine, task_file: TaskFile, tasks, motors) -> float:
     """The fastest trapezoid or triangle the chosen motors allow over the first task's first linear move
     (NaN when it has none)."""
-    from ..optimize.path import LinearPath
-    from ..optimize.studies import drive_with_motors
+    from ..optimize.path import first_linear_move
     from ..optimize.timing import OptimizationError, TimingProblem, fastest_profile
 
-    spec = load_tasks(tasks_path).spec.task[0]
-    linear = next((k for k, m in enumerate(spec.move) if m.type == "linear"), None)
-    if linear is None:
+    found = first_linear_move(machine, task_file, tasks[0])
+    if found is None:
         return float("nan")
-    task = tasks[0]
-    segment = task.segments[linear]
-    ends = machine.direct_kinematics(task.q[[segment.first, segment.stop - 1]], check=False)
-    path = LinearPath(ends.vector("tcp_")[0], ends.vector("tcp_")[1], ends.rotation()[0])
-    problem = TimingProblem(
-        machine, path, motors, drive_with_motors(machine, motors), float(task.payload_kg[0]), 30, 0.97
-    )
+    payload = float(tasks[0].payload_kg[0])
+    problem = TimingProblem(machine, found[0], motors, drive_for_motors(machine, motors), payload, 30, 0.97)
     try:
         return min(fastest_profile(problem, kind).duration_s for kind in ("triangular", "trapezoidal"))
     except OptimizationError:
