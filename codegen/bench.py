@@ -67,12 +67,22 @@ GROUPS = {
     "direct kinematics": ("direct_kinematics",),
     "body motion (14 bodies)": ("body_motion",),
     "motor torques": ("motor_torques",),
-    "torques + full Jacobian": (
-        "motor_torques_jacobian_q",
-        "motor_torques_jacobian_rates",
-        "motor_torques_jacobian_drive",
-    ),
+    "torques + full Jacobian": ("motor_torques_jacobian",),
+    "torques + Jacobian in (qd, qdd)": ("motor_torques_jacobian_rates",),
+    "torques + Jacobian in drive": ("motor_torques_jacobian_drive",),
 }
+
+
+#: The timed paths of the compiled code: drive parameters shared (the API's stride-0 row) on one
+#: and two cores, per-sample column-major drive parameters, row-major inputs gathered in C, and
+#: CasADi's own C once per sample.
+TIMED_PATHS = (
+    "c_1core_ns",
+    "c_2core_ns",
+    "c_1core_drive_per_sample_ns",
+    "c_1core_rowmajor_in_ns",
+    "casadi_c_per_sample_ns",
+)
 
 
 def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str | None) -> dict:
@@ -80,13 +90,11 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     console.print(f"preparing {samples:,} random workspace states …")
     q, qd, qdd = workspace_states(machine, samples)
     drive, friction = machine.drive_inputs(samples)
-    column = {
-        "q": np.asfortranarray(q),
-        "qd": np.asfortranarray(qd),
-        "qdd": np.asfortranarray(qdd),
-        "drive": np.asfortranarray(drive),
-        "friction": np.asfortranarray(friction),
-    }
+    # The drive parameters as the API passes them (one row shared by every sample, stride 0),
+    # and as per-sample column-major copies (a payload or motor changing along the samples).
+    shared = {"q": np.asfortranarray(q), "qd": np.asfortranarray(qd), "qdd": np.asfortranarray(qdd)}
+    shared |= {"drive": drive, "friction": friction}
+    column = shared | {"drive": np.asfortranarray(drive), "friction": np.asfortranarray(friction)}
     specs = {s.name: s for s in function_specs(machine.model)}
     bandwidth = memory_bandwidth_gb_s()
     ghz = cpu_ghz()
@@ -94,24 +102,27 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     for group, names in GROUPS.items():
         console.print(f"timing {group} …")
         row: dict[str, float | None] = {"operations_per_sample": 0.0}
-        totals = {"c_1core_ns": 0.0, "c_2core_ns": 0.0, "c_1core_rowmajor_in_ns": 0.0, "casadi_c_per_sample_ns": 0.0}
+        totals = dict.fromkeys(TIMED_PATHS, 0.0)
         numpy_ns: float | None = 0.0
         map_ns = 0.0
         bytes_per_sample = 0
         for name in names:
             function = machine.function(name)
             spec = specs[name]
-            args = [column[block] for block, _ in function.info.inputs]
-            rows = [np.ascontiguousarray(a) for a in args]
+            args = [shared[block] for block, _ in function.info.inputs]
+            columns = [column[block] for block, _ in function.info.inputs]
+            rows = [np.ascontiguousarray(a) for a in columns]
             out = np.empty((len(function.info.outputs), samples)).T
             row["operations_per_sample"] += function.info.operations
-            bytes_per_sample += 8 * (sum(function.info.input_sizes) + len(function.info.outputs))
+            streamed = [len(e) for block, e in function.info.inputs if block not in ("drive", "friction")]
+            bytes_per_sample += 8 * (sum(streamed) + len(function.info.outputs))
 
             def timed(threads: int, inputs: list[np.ndarray], scalar: bool = False, f=function, o=out) -> float:
                 return best_time(lambda: f(*inputs, threads=threads, scalar=scalar, out=o), repeats) / samples * 1e9
 
             totals["c_1core_ns"] += timed(1, args)
             totals["c_2core_ns"] += timed(2, args)
+            totals["c_1core_drive_per_sample_ns"] += timed(1, columns)
             totals["c_1core_rowmajor_in_ns"] += timed(1, rows)
             totals["casadi_c_per_sample_ns"] += timed(1, args, scalar=True)
             if spec.jacobian is None and spec.solve is None and numpy_ns is not None:

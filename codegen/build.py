@@ -20,7 +20,7 @@ from servosizer.files import write_text_atomically
 from servosizer.model import Model
 
 from . import compile_flags
-from .emit_c import Signature, batch_source, casadi_source, count_operations, manifest_source
+from .emit_c import Signature, batch_source, casadi_source, count_operations, manifest_source, sincos_source
 from .functions import FunctionSpec, dynamics_functions, kinematics_functions
 from .to_casadi import chain_function
 
@@ -118,6 +118,7 @@ def generate_sources(model: Model) -> Generated:
     for function in functions:
         files[f"batch_{function.name()}.c"] = batch_source(function, text_header)
         files[f"casadi_{function.name()}.c"] = casadi_source(function, text_header)
+    files["batch_sincos.c"] = sincos_source(text_header)
     files["manifest.c"] = ""
     manifest["sources"] = sorted(name for name in files if name.endswith(".c"))
     manifest_json = json.dumps(manifest, indent=1, sort_keys=True)

@@ -208,10 +208,43 @@ LARGE_KERNEL = 6000
 CLONES = '"arch=x86-64-v4", "arch=x86-64-v3", "default"'
 
 
+#: sin and cos of one argument by fdlibm's kernels (FreeBSD k_sin.c, k_cos.c, each < 1 ulp on
+#: [-pi/4, pi/4]) after a Cody-Waite reduction by pi/2 in three parts (exact for |n| < 2^20):
+#: straight-line arithmetic and selects, so gcc vectorises it inline, several times faster than
+#: libmvec's calls. Valid for |x| <= SS_SINCOS_MAX; the callers fall back to libm beyond.
+SINCOS_C = """
+#define SS_SINCOS_MAX 1.0e5
+static inline void ss_sincos(double x, double* s, double* c) {
+  const double n = (x * 6.36619772367581382433e-01 + 0x1.8p52) - 0x1.8p52;
+  double r = x - n * 1.57079632673412561417e+00;
+  r = r - n * 6.07710050630396597660e-11;
+  r = r - n * 2.02226624879595063154e-21;
+  const double z = r * r, w = z * z;
+  const double sr = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06)
+      + z * w * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+  const double sin_r = r + z * r * (-1.66666666666666324348e-01 + z * sr);
+  const double cr = z * (4.16666666666666019037e-02
+                         + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+      + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+  const double hz = 0.5 * z, v = 1.0 - hz;
+  const double cos_r = v + (((1.0 - v) - hz) + z * cr);
+  const double odd = n - 2.0 * floor(0.5 * n);                          /* quadrant n mod 2 */
+  const double sin_negative = floor(0.5 * n) - 2.0 * floor(0.25 * n);   /* quadrant 2 or 3 */
+  const double cos_negative = floor(0.5 * (n + 1.0)) - 2.0 * floor(0.25 * (n + 1.0));  /* 1 or 2 */
+  const double s_abs = odd != 0.0 ? cos_r : sin_r;
+  const double c_abs = odd != 0.0 ? sin_r : cos_r;
+  *s = sin_negative != 0.0 ? -s_abs : s_abs;
+  *c = cos_negative != 0.0 ? -c_abs : c_abs;
+}
+"""
+
+
 def batch_source(function: ca.Function, header: str) -> str:
     """One function's batched kernel and its two strided entry points (a translation unit)."""
     large = count_operations(function) > LARGE_KERNEL
     out = [header, _prelude(large)]
+    if any(call in ("sin", "cos") for call, _, _ in kernel_body(function)[2]):
+        out.append(SINCOS_C)
     for name in SIMD_UNARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double);")
     for name in SIMD_BINARY:
@@ -221,6 +254,17 @@ def batch_source(function: ca.Function, header: str) -> str:
     out.append(_entry(function, scalar=True))
     out.append(_entry(function, scalar=False, fallback=large))
     return "\n".join(out) + "\n"
+
+
+def sincos_source(header: str) -> str:
+    """The inline sin/cos of the kernels behind an exported batch call, for the accuracy tests:
+    ``void ss_sincos_batch(const double* x, double* s, double* c, long n)`` (|x| <= SS_SINCOS_MAX)."""
+    return f"""{header}{_prelude(large=False)}{SINCOS_C}
+SS_EXPORT SS_CLONES void ss_sincos_batch(const double* restrict x, double* restrict s, double* restrict c, long n) {{
+  #pragma omp simd
+  for (long j = 0; j < n; ++j) ss_sincos(x[j], &s[j], &c[j]);
+}}
+"""
 
 
 def manifest_source(manifest_json: str, header: str) -> str:
@@ -259,12 +303,7 @@ def _kernel(function: ca.Function) -> str:
     )
     decl = ", ".join(f"w{k}" for k in range(n_work))
     body = "\n        ".join(lines)
-    pre = []
-    for h, (call, block, element) in enumerate(hoisted):
-        argument = f"x{block}[{element}*ldx{block}+i0+j]" + ("+0.0" if call == "cos" else "")
-        pre.append(f"    double h{h}[SS_BLOCK];")
-        pre.append(f"    #pragma omp simd\n    for (long j = 0; j < m; ++j) h{h}[j] = {call}({argument});")
-    hoisted_loops = "\n".join(pre)
+    hoisted_loops = "\n".join(_hoisted_loops(hoisted))
     return f"""
 /* {name}: {count_operations(function)} operations per sample. */
 SS_CLONES static void k_{name}({params}) {{
@@ -280,6 +319,42 @@ SS_CLONES static void k_{name}({params}) {{
   }}
 }}
 """
+
+
+def _hoisted_loops(hoisted: list[tuple[str, int, int]]) -> list[str]:
+    """Loops filling ``h<k>[j]`` for one block of samples: sin and cos of an input together.
+
+    sin and cos of the same input come from one inline ``ss_sincos`` (one argument reduction);
+    a block holding an argument beyond ``SS_SINCOS_MAX`` (or a NaN) takes libm's instead.
+    """
+    pre = [f"    double h{h}[SS_BLOCK];" for h in range(len(hoisted))]
+    angles: dict[tuple[int, int], dict[str, int]] = defaultdict(dict)
+    for h, (call, block, element) in enumerate(hoisted):
+        if call in ("sin", "cos"):
+            angles[(block, element)][call] = h
+        else:
+            argument = f"x{block}[{element}*ldx{block}+i0+j]"
+            pre.append(f"    #pragma omp simd\n    for (long j = 0; j < m; ++j) h{h}[j] = {call}({argument});")
+    for (block, element), calls in angles.items():
+        argument = f"x{block}[{element}*ldx{block}+i0+j]"
+        sin_to = f"h{calls['sin']}" if "sin" in calls else "ss_unused"
+        cos_to = f"h{calls['cos']}" if "cos" in calls else "ss_unused"
+        pre.append(
+            f"""    {{
+      int small = 1;
+      for (long j = 0; j < m; ++j) small &= fabs({argument}) <= SS_SINCOS_MAX;
+      if (small) {{
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) ss_sincos({argument}, &{sin_to}[j], &{cos_to}[j]);
+      }} else {{
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) {{ {sin_to}[j] = sin({argument}); {cos_to}[j] = cos({argument}+0.0); }}
+      }}
+    }}"""
+        )
+    if any(len(calls) < 2 for calls in angles.values()):
+        pre.insert(0, "    double ss_unused[SS_BLOCK];")
+    return pre
 
 
 def _entry(function: ca.Function, scalar: bool, fallback: bool = False) -> str:
@@ -353,9 +428,11 @@ SS_EXPORT int ss_{name}{suffix}(const double* const* in, const long* in_sample_s
         xb[b] = src;
         ldx[b] = in_elem_stride[b];
       }} else {{
+        /* A block shared by every sample (sample stride 0, a broadcast) is spread once. */
         double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        if (in_sample_stride[b] != 0 || start == 0)
+          for (long j = 0; j < size[b]; ++j)
+            for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
         xb[b] = dst;
         ldx[b] = SS_BLOCK;
       }}

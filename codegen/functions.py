@@ -195,10 +195,12 @@ def dynamics_functions(model: Model) -> list[FunctionSpec]:
             for i, torque in enumerate(dyn.motor_torques):
                 lean.add(f"M{i + 1}", torque)
             specs.append(lean)
-            # The Jacobian in three functions (one kernel would take gcc minutes to compile).
-            for suffix, wrt in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
+            # The full Jacobian in one kernel (the passes share the torques and each other's
+            # intermediates: 19k operations against 27k in three), and the two subsets that the
+            # simulator, the timing NLP and the drive design ask for alone.
+            for suffix, wrt in (("", ("q", "qd", "qdd", "drive")), ("_rates", ("qd", "qdd")), ("_drive", ("drive",))):
                 jac = FunctionSpec(
-                    f"motor_torques_jacobian_{suffix}",
+                    f"motor_torques_jacobian{suffix}",
                     f"motor torques and their Jacobian with respect to {', '.join(wrt)}",
                     dyn.chain,
                     blocks,

@@ -33,8 +33,8 @@ def function_inputs(machine: Machine, n: int, seed: int) -> dict[str, tuple[np.n
         "inverse_dynamics_paper": dynamics,
         "motor_torques": (q, qd, qdd, np.asarray(smooth_drive), smooth),
     }
-    for suffix in ("q", "rates", "drive"):
-        inputs[f"motor_torques_jacobian_{suffix}"] = (q, qd, qdd, np.asarray(smooth_drive), smooth)
+    for suffix in ("", "_rates", "_drive"):
+        inputs[f"motor_torques_jacobian{suffix}"] = (q, qd, qdd, np.asarray(smooth_drive), smooth)
     torque = rng.uniform(-2, 2, (n, 6)) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
     inputs["forward_dynamics"] = (q, qd, torque, np.asarray(smooth_drive), smooth)
     return inputs

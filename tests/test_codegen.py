@@ -86,6 +86,51 @@ def test_batched_kernels_equal_casadi_scalar_code(machine: Machine) -> None:
         assert (np.abs(batch - scalar) <= 1e-12 * scale).all(), name
 
 
+def test_inline_sincos_is_within_two_ulps_of_libm(machine: Machine) -> None:
+    """The kernels' inline sin and cos (one reduction, fdlibm's polynomials) against glibc's libm."""
+    import ctypes
+    import math
+
+    batch = machine.library._cdll.ss_sincos_batch
+    pointer = ctypes.POINTER(ctypes.c_double)
+    batch.argtypes = [pointer, pointer, pointer, ctypes.c_long]
+    rng = np.random.default_rng(5)
+    near_quadrants = np.arange(-2000, 2001) * (np.pi / 2)  # where the reduction cancels most
+    x = np.concatenate(
+        [rng.uniform(-4, 4, 20_000), rng.uniform(-1e5, 1e5, 20_000), near_quadrants, [0.0, -0.0, 1e-300, 1e5]]
+    )
+    sin, cos = np.empty_like(x), np.empty_like(x)
+    batch(x.ctypes.data_as(pointer), sin.ctypes.data_as(pointer), cos.ctypes.data_as(pointer), x.size)
+    libm_sin = np.array([math.sin(v) for v in x])
+    libm_cos = np.array([math.cos(v) for v in x])
+    assert np.all(np.abs(sin - libm_sin) <= 2 * np.spacing(np.abs(libm_sin)))
+    assert np.all(np.abs(cos - libm_cos) <= 2 * np.spacing(np.abs(libm_cos)))
+    assert np.abs(sin - libm_sin).max() <= 2.3e-16 and np.abs(cos - libm_cos).max() <= 2.3e-16
+
+
+def test_kernels_fall_back_to_libm_beyond_the_inline_sincos_range(machine: Machine) -> None:
+    """A block holding a wrist angle beyond SS_SINCOS_MAX (or a NaN) takes libm's sin and cos."""
+    q = np.repeat(random_states(machine, 1, seed=3), 200, axis=0)
+    q[:, 3] += np.linspace(0.0, 4e5, 200)  # blocks of 64 samples: the later ones hold |th4| > 1e5
+    q[150, 5] = np.nan
+    f = machine.function("body_poses")
+    batch, scalar = f(q), f(q, scalar=True)
+    assert np.array_equal(np.isnan(batch), np.isnan(scalar)) and np.isnan(batch[150]).any()
+    ok = ~np.isnan(scalar)
+    assert np.abs(batch[ok] - scalar[ok]).max() <= 1e-12 * np.abs(scalar[ok]).max()
+
+
+def test_broadcast_inputs_equal_materialised_ones(machine: Machine) -> None:
+    """An input block shared by every sample (stride 0) gives the same bits as its copies."""
+    q, qd, qdd, drive, friction = function_inputs(machine, 200, seed=6)["motor_torques"]
+    f = machine.function("motor_torques_jacobian")
+    shared = np.broadcast_to(drive[0], drive.shape), np.broadcast_to(friction[0], friction.shape)
+    copies = np.repeat(drive[:1], 200, axis=0), np.repeat(friction[:1], 200, axis=0)
+    assert shared[0].strides[0] == 0
+    for threads in (1, 2):
+        assert np.array_equal(f(q, qd, qdd, *shared, threads=threads), f(q, qd, qdd, *copies, threads=threads))
+
+
 def test_compiled_c_equals_the_sympy_expressions(machine: Machine, specs) -> None:
     """Every output of every compiled function equals the SymPy chain evaluated directly (NumPy).
 

@@ -247,6 +247,22 @@ def test_jacobians_against_central_differences(machine: Machine, block: str) -> 
         assert np.abs(fd - jac[block][:, :, k]).max() <= 1e-6 * max(scale, 1.0), (block, k)
 
 
+def test_full_jacobian_kernel_equals_the_block_kernels(machine: Machine) -> None:
+    """The fused kernel (all four blocks) and the rates and drive kernels give the same derivatives."""
+    q = random_states(machine, 300, seed=23)
+    rng = np.random.default_rng(23)
+    qd, qdd = rng.uniform(-1, 1, q.shape), rng.uniform(-4, 4, q.shape)
+    options = {"friction": True, "friction_speed_scale_rad_s": 2.0, "payload_kg": 5.0}
+    full = machine.motor_torque_jacobians(q, qd, qdd, **options)
+    assert set(full) == {"torque", "q", "qd", "qdd", "drive"}
+    for blocks in (("qd", "qdd"), ("drive",), ("qd", "drive")):
+        part = machine.motor_torque_jacobians(q, qd, qdd, blocks=blocks, **options)
+        assert set(part) >= {"torque", *blocks}
+        for block in ("torque", *blocks):
+            scale = np.abs(full[block]).max()
+            assert np.abs(part[block] - full[block]).max() <= 1e-12 * scale, block
+
+
 def test_paper_form_differs_by_exactly_the_dropped_terms(machine: Machine) -> None:
     """exact - paper = J axis . omega_dot_carrier (every drive) + k m_rod (a_rod - g) . axis (screws)."""
     cases = reference_cases()

@@ -44,12 +44,12 @@ def test_reference_interpolates_the_task_exactly_at_its_samples(trapezoid):
 def test_computed_torque_tracks_at_the_integrator_tolerance(machine, trapezoid):
     motors, drive = motors_and_drive(machine, CHOSEN)
     errors = []
-    for rtol in (1e-6, 1e-9):
+    for rtol in (1e-6, 1e-10):  # the error does not fall evenly per decade: 2x to 10x here
         settings = IntegratorSettings(rtol=rtol, atol_m=rtol * 1e-2, atol_rate=rtol)
         result = simulate(machine, trapezoid, motors, controller="computed-torque", drive=drive, integrator=settings)
         assert not result.saturated.any()
         errors.append(result.tcp_error_m.max())
-    assert errors[1] < 1e-8  # m, over a 1.18 m move at 1.2 m/s
+    assert errors[1] < 1e-9  # m, over a 1.18 m move at 1.2 m/s
     assert errors[1] < 0.05 * errors[0]  # it is the integrator's error: it falls with the tolerance
 
 

@@ -18,6 +18,31 @@
 #endif
 #define SS_EXPORT __attribute__((visibility("default")))
 
+
+#define SS_SINCOS_MAX 1.0e5
+static inline void ss_sincos(double x, double* s, double* c) {
+  const double n = (x * 6.36619772367581382433e-01 + 0x1.8p52) - 0x1.8p52;
+  double r = x - n * 1.57079632673412561417e+00;
+  r = r - n * 6.07710050630396597660e-11;
+  r = r - n * 2.02226624879595063154e-21;
+  const double z = r * r, w = z * z;
+  const double sr = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06)
+      + z * w * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+  const double sin_r = r + z * r * (-1.66666666666666324348e-01 + z * sr);
+  const double cr = z * (4.16666666666666019037e-02
+                         + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+      + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+  const double hz = 0.5 * z, v = 1.0 - hz;
+  const double cos_r = v + (((1.0 - v) - hz) + z * cr);
+  const double odd = n - 2.0 * floor(0.5 * n);                          /* quadrant n mod 2 */
+  const double sin_negative = floor(0.5 * n) - 2.0 * floor(0.25 * n);   /* quadrant 2 or 3 */
+  const double cos_negative = floor(0.5 * (n + 1.0)) - 2.0 * floor(0.25 * (n + 1.0));  /* 1 or 2 */
+  const double s_abs = odd != 0.0 ? cos_r : sin_r;
+  const double c_abs = odd != 0.0 ? sin_r : cos_r;
+  *s = sin_negative != 0.0 ? -s_abs : s_abs;
+  *c = cos_negative != 0.0 ? -c_abs : c_abs;
+}
+
 #pragma omp declare simd notinbranch
 double sin(double);
 #pragma omp declare simd notinbranch
@@ -58,17 +83,31 @@ SS_CLONES static void k_body_motion(const double* restrict x0, long ldx0, const 
   for (long i0 = 0; i0 < n; i0 += SS_BLOCK) {
     const long m = (n - i0 < SS_BLOCK) ? n - i0 : SS_BLOCK;
     double h0[SS_BLOCK];
-    #pragma omp simd
-    for (long j = 0; j < m; ++j) h0[j] = sin(x0[3*ldx0+i0+j]);
     double h1[SS_BLOCK];
-    #pragma omp simd
-    for (long j = 0; j < m; ++j) h1[j] = cos(x0[3*ldx0+i0+j]+0.0);
     double h2[SS_BLOCK];
-    #pragma omp simd
-    for (long j = 0; j < m; ++j) h2[j] = cos(x0[4*ldx0+i0+j]+0.0);
     double h3[SS_BLOCK];
-    #pragma omp simd
-    for (long j = 0; j < m; ++j) h3[j] = sin(x0[4*ldx0+i0+j]);
+    {
+      int small = 1;
+      for (long j = 0; j < m; ++j) small &= fabs(x0[3*ldx0+i0+j]) <= SS_SINCOS_MAX;
+      if (small) {
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) ss_sincos(x0[3*ldx0+i0+j], &h0[j], &h1[j]);
+      } else {
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) { h0[j] = sin(x0[3*ldx0+i0+j]); h1[j] = cos(x0[3*ldx0+i0+j]+0.0); }
+      }
+    }
+    {
+      int small = 1;
+      for (long j = 0; j < m; ++j) small &= fabs(x0[4*ldx0+i0+j]) <= SS_SINCOS_MAX;
+      if (small) {
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) ss_sincos(x0[4*ldx0+i0+j], &h3[j], &h2[j]);
+      } else {
+        #pragma omp simd
+        for (long j = 0; j < m; ++j) { h3[j] = sin(x0[4*ldx0+i0+j]); h2[j] = cos(x0[4*ldx0+i0+j]+0.0); }
+      }
+    }
     #pragma omp simd
     for (long j = 0; j < m; ++j) {
         const long i = i0 + j;
@@ -1539,9 +1578,11 @@ SS_EXPORT int ss_body_motion_scalar(const double* const* in, const long* in_samp
         xb[b] = src;
         ldx[b] = in_elem_stride[b];
       } else {
+        /* A block shared by every sample (sample stride 0, a broadcast) is spread once. */
         double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        if (in_sample_stride[b] != 0 || start == 0)
+          for (long j = 0; j < size[b]; ++j)
+            for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
         xb[b] = dst;
         ldx[b] = SS_BLOCK;
       }
@@ -1598,9 +1639,11 @@ SS_EXPORT int ss_body_motion(const double* const* in, const long* in_sample_stri
         xb[b] = src;
         ldx[b] = in_elem_stride[b];
       } else {
+        /* A block shared by every sample (sample stride 0, a broadcast) is spread once. */
         double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        if (in_sample_stride[b] != 0 || start == 0)
+          for (long j = 0; j < size[b]; ++j)
+            for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
         xb[b] = dst;
         ldx[b] = SS_BLOCK;
       }

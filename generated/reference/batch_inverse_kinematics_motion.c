@@ -1405,9 +1405,11 @@ SS_EXPORT int ss_inverse_kinematics_motion_scalar(const double* const* in, const
         xb[b] = src;
         ldx[b] = in_elem_stride[b];
       } else {
+        /* A block shared by every sample (sample stride 0, a broadcast) is spread once. */
         double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        if (in_sample_stride[b] != 0 || start == 0)
+          for (long j = 0; j < size[b]; ++j)
+            for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
         xb[b] = dst;
         ldx[b] = SS_BLOCK;
       }
@@ -1464,9 +1466,11 @@ SS_EXPORT int ss_inverse_kinematics_motion(const double* const* in, const long* 
         xb[b] = src;
         ldx[b] = in_elem_stride[b];
       } else {
+        /* A block shared by every sample (sample stride 0, a broadcast) is spread once. */
         double* dst = buffer + offset[b] * SS_BLOCK;
-        for (long j = 0; j < size[b]; ++j)
-          for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
+        if (in_sample_stride[b] != 0 || start == 0)
+          for (long j = 0; j < size[b]; ++j)
+            for (long i = 0; i < m; ++i) dst[j * SS_BLOCK + i] = src[i * in_sample_stride[b] + j * in_elem_stride[b]];
         xb[b] = dst;
         ldx[b] = SS_BLOCK;
       }

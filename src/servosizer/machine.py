@@ -20,10 +20,11 @@ from . import checks
 from .drives import DriveParameters
 from .library import CompiledFunction, ModelLibrary, load_library
 from .model import Model, load_model
-from .names import BODY_NAMES, JOINT_NAMES, POSE_NAMES, Q_NAMES
+from .names import BODY_NAMES, DRIVE_PARAMETER_NAMES, JOINT_NAMES, POSE_NAMES, Q_NAMES
 
 #: The Jacobians of the motor torques the compiled code provides.
 JACOBIAN_BLOCKS = ("q", "qd", "qdd", "drive")
+_JACOBIAN_WIDTH = {"q": len(Q_NAMES), "qd": len(Q_NAMES), "qdd": len(Q_NAMES), "drive": len(DRIVE_PARAMETER_NAMES)}
 
 __all__ = ["BODY_NAMES", "JOINT_NAMES", "POSE_NAMES", "Q_NAMES", "Machine", "Result"]
 
@@ -337,26 +338,35 @@ class Machine:
     ) -> dict[str, np.ndarray]:
         """Motor torques (N, 6) and their Jacobians: "q", "qd", "qdd" (N, 6, 6), "drive" (N, 6, 28).
 
-        ``blocks`` names the Jacobians wanted; only the compiled kernels that hold them run
-        ("qd" and "qdd" come from one kernel).
+        ``blocks`` names the Jacobians wanted; the cheapest compiled kernels that hold them run:
+        the full Jacobian's when "q" is asked for, else the rates' ("qd", "qdd") and/or the
+        drive parameters' kernel.
         """
         unknown = set(blocks) - set(JACOBIAN_BLOCKS)
         if unknown:
             raise ValueError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
+        if "q" in blocks:
+            kernels = [("motor_torques_jacobian", JACOBIAN_BLOCKS)]
+        else:
+            kernels = [
+                (name, kernel_blocks)
+                for name, kernel_blocks in (
+                    ("motor_torques_jacobian_rates", ("qd", "qdd")),
+                    ("motor_torques_jacobian_drive", ("drive",)),
+                )
+                if set(kernel_blocks) & set(blocks)
+            ]
         out: dict[str, np.ndarray] = {}
         kwargs = _dynamics_options(options)
-        for suffix, kernel_blocks in (("q", ("q",)), ("rates", ("qd", "qdd")), ("drive", ("drive",))):
-            if not set(kernel_blocks) & set(blocks):
-                continue
-            result = self._dynamics(f"motor_torques_jacobian_{suffix}", q, qd, qdd, **kwargs).array
+        for name, kernel_blocks in kernels:
+            result = self._dynamics(name, q, qd, qdd, **kwargs).array
             out["torque"] = result[:, :6]
-            width = sum(6 if b != "drive" else 28 for b in kernel_blocks)
+            width = sum(_JACOBIAN_WIDTH[b] for b in kernel_blocks)
             jac = result[:, 6:].reshape(-1, 6, width)
             start = 0
             for b in kernel_blocks:
-                size = 6 if b != "drive" else 28
-                out[b] = jac[:, :, start : start + size]
-                start += size
+                out[b] = jac[:, :, start : start + _JACOBIAN_WIDTH[b]]
+                start += _JACOBIAN_WIDTH[b]
         return out
 
     def _dynamics(
