@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import tempfile
 import time
+from collections.abc import Collection
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -83,10 +84,19 @@ def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
     ]
 
 
-def generate_sources(model: Model) -> Generated:
-    """Derive the model and return the generated files' text (nothing is written)."""
+def generate_sources(model: Model, functions: Collection[str] | None = None) -> Generated:
+    """Derive the model and return the generated files' text (nothing is written).
+
+    ``functions`` names the compiled functions to emit (all by default): a sweep that needs a
+    few of them compiles in a fraction of the time.
+    """
     start = time.perf_counter()
     specs = function_specs(model)
+    if functions is not None:
+        unknown = sorted(set(functions) - {spec.name for spec in specs})
+        if unknown:
+            raise ValueError(f"unknown function(s) {unknown}; choose from {[spec.name for spec in specs]}")
+        specs = [spec for spec in specs if spec.name in functions]
     functions = casadi_functions(specs)
     seconds = time.perf_counter() - start
     signatures = []
@@ -182,11 +192,13 @@ def compile_library(out_dir: Path, compiler: str | None = None, jobs: int | None
     return target
 
 
-def generate(model: Model, out_dir: Path, build: bool = True) -> tuple[Generated, dict[str, float]]:
+def generate(
+    model: Model, out_dir: Path, build: bool = True, functions: Collection[str] | None = None
+) -> tuple[Generated, dict[str, float]]:
     """Write the generated files (only those that changed) and compile them."""
     timings: dict[str, float] = {}
     start = time.perf_counter()
-    generated = generate_sources(model)
+    generated = generate_sources(model, functions)
     timings["derive_s"] = generated.seconds_derive
     timings["generate_s"] = time.perf_counter() - start
     for name in leftover_files(generated, out_dir):

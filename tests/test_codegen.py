@@ -197,8 +197,10 @@ def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:
     source = (ROOT / "src" / "servosizer" / "data" / "reference.toml").read_text()
     model_file = tmp_path / "longer.toml"
     model_file.write_text(source.replace("W_outrigger_m = [0.90, 0.0, 0.0]", "W_outrigger_m = [1.00, 0.0, 0.0]"))
+    # the two functions this test calls (every function compiles at install, for the shipped model)
+    subset = ["--functions", "direct_kinematics,inverse_kinematics"]
     out = subprocess.run(
-        [sys.executable, "-m", "servosizer.cli", "generate", "--model", str(model_file)],
+        [sys.executable, "-m", "servosizer.cli", "generate", "--model", str(model_file), *subset],
         capture_output=True,
         text=True,
     )
@@ -217,3 +219,15 @@ def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:
     pose = np.hstack([b.vector("tcp_"), b.rotation().reshape(-1, 9)])
     back = user.inverse_kinematics(pose).vector("", Q_NAMES)
     assert np.abs(back[:, :3] - q[:, :3]).max() < 1e-10
+    with pytest.raises(StaleCodeError, match="no function 'motor_torques'"):
+        user.motor_torques(q, q * 0, q * 0)
+
+
+def test_generate_refuses_an_unknown_function_by_name(tmp_path: Path) -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "servosizer.cli", "generate", "--out", str(tmp_path / "g"), "--functions", "nope"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode != 0 and "unknown function(s) ['nope']" in out.stderr
+    assert not (tmp_path / "g").exists()

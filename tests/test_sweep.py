@@ -10,7 +10,9 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from servosizer.sweep.evaluate import evaluate_variant, variant_file
+from servosizer.library import StaleCodeError, load_library
+from servosizer.model import parse_model
+from servosizer.sweep.evaluate import SWEEP_FUNCTIONS, evaluate_variant, variant_file
 from servosizer.sweep.run import run_sweep
 from servosizer.sweep.variants import SweepError, load_sweep
 from servosizer.sweep.workspace import OK, Primitive, evaluate_point, workspace_map
@@ -82,7 +84,13 @@ def test_geometry_variants_infeasible_recorded_and_built_once(tmp_path):
     assert "ranges.s1_m" in row["reason"] and "home pose" in row["reason"], row["reason"]
     first = evaluate_variant(good, None, None, str(out))
     assert first["feasible"], first["reason"]
-    assert first["compile_s"] > 0 and (out / "cache" / first["model_hash"] / "manifest.json").exists()
+    cached = out / "cache" / first["model_hash"]
+    assert first["compile_s"] > 0 and (cached / "manifest.json").exists()
+    # only what an evaluation calls is compiled; the rest is refused by name, not missing silently
+    library = load_library(parse_model(good.model_data), cached)
+    assert set(library.functions) == set(SWEEP_FUNCTIONS)
+    with pytest.raises(StaleCodeError, match="no function 'forward_dynamics'"):
+        library["forward_dynamics"]
     second = evaluate_variant(good, None, None, str(out))  # the same variant again: no rebuild
     assert second["compile_s"] == 0 and second["generate_s"] == 0
     assert second["M1_motor"] == first["M1_motor"]

@@ -58,8 +58,14 @@ def main() -> None:
 )
 @click.option("--check", is_flag=True, help="Exit non-zero if the generated code is stale; write nothing.")
 @click.option("--no-compile", is_flag=True, help="Write the C files but do not compile them.")
-def generate(model_path: str | None, out_dir: str | None, check: bool, no_compile: bool) -> None:
+@click.option(
+    "--functions",
+    default=None,
+    help="Comma-separated compiled functions to emit (default: all); a subset compiles faster.",
+)
+def generate(model_path: str | None, out_dir: str | None, check: bool, no_compile: bool, functions: str | None) -> None:
     """Derive the model's equations and write (and compile) its C code."""
+    chosen = None if functions is None else [name.strip() for name in functions.split(",") if name.strip()]
     try:
         from servosizer_codegen import build
     except ImportError as error:  # pragma: no cover - depends on the install
@@ -71,7 +77,7 @@ def generate(model_path: str | None, out_dir: str | None, check: bool, no_compil
         target = Path(out_dir)
         build.check_versions()
         if check:
-            generated = build.generate_sources(model)
+            generated = build.generate_sources(model, chosen)
             stale = build.stale_files(generated, target)
             if stale:
                 fail(
@@ -83,9 +89,9 @@ def generate(model_path: str | None, out_dir: str | None, check: bool, no_compil
             click.echo(f"{target}: up to date with model '{model.name}' (hash {model.hash[:12]}…)")
             return
         start = time.perf_counter()
-        generated, timings = build.generate(model, target, build=not no_compile)
+        generated, timings = build.generate(model, target, build=not no_compile, functions=chosen)
         total = time.perf_counter() - start
-    except (ModelError, build.GeneratorVersionError, RuntimeError) as error:
+    except (ModelError, build.GeneratorVersionError, RuntimeError, ValueError) as error:
         fail(str(error))
     ops = ", ".join(f"{s.name} {s.n_operations}" for s in generated.signatures)
     click.echo(f"generated {len(generated.files)} files for model '{model.name}' in {target}")

@@ -36,6 +36,19 @@ def variant_file(out_dir: Path, variant_id: str) -> Path:
     return out_dir / "variants" / f"{variant_id}.parquet"
 
 
+#: The compiled functions a variant's evaluation calls (tasks, sizing, the timing NLP): a new
+#: geometry compiles these alone, not the full Jacobian, the drive Jacobian or forward dynamics.
+SWEEP_FUNCTIONS = (
+    "direct_kinematics",
+    "inverse_kinematics",
+    "inverse_kinematics_motion",
+    "joint_to_actuator_motion",
+    "inverse_dynamics",
+    "motor_torques",
+    "motor_torques_jacobian_rates",
+)
+
+
 def _compiled(model, cache_dir: Path) -> tuple[Path | None, dict[str, float]]:
     """The code directory for a model: the shipped code, or the cache (built there once: workers
     that need the same model wait on a lock file for the one that builds it)."""
@@ -64,7 +77,7 @@ def _build_once(model, cache_dir: Path) -> tuple[Path, dict[str, float]]:
     cache_dir.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(dir=cache_dir, prefix=f".{model.hash[:12]}-"))
     try:
-        _, timings = build.generate(model, staging, build=True)
+        _, timings = build.generate(model, staging, build=True, functions=SWEEP_FUNCTIONS)
         try:
             staging.rename(target)  # atomic: another worker may have finished the same hash first
         except OSError:
