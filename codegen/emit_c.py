@@ -8,9 +8,10 @@ long out_elem_stride, long n)``
 
 * ``ss_<name>`` runs CasADi's instruction list as one loop over samples,
   every work variable a local double, so gcc vectorises across samples
-  (``#pragma omp simd``; libmvec for sin, cos, atan2). The vector width is
-  chosen at load time with ``target_clones``. Inputs of any layout are
-  gathered in blocks; the kernel itself always reads and writes unit-stride.
+  (``#pragma omp simd``; sin and cos of inputs inline, see ``SINCOS_C``; libmvec
+  for the rest). The vector width is chosen at load time with ``target_clones``.
+  Inputs of any layout are gathered in blocks (a block shared by every sample,
+  stride 0, is spread once); the kernel itself reads and writes unit-stride.
 * ``ss_<name>_scalar`` calls the function CasADi generated, once per sample:
   the reference path the batched kernel is tested against.
 """
@@ -200,10 +201,10 @@ def kernel_body(function: ca.Function) -> tuple[list[str], int, list[tuple[str, 
     return lines, n_work, hoisted
 
 
-#: Kernels above this many operations (the Jacobians) are compiled once, for AVX-512
+#: Kernels above this many operations (the two large Jacobians) are compiled once, for AVX-512
 #: (x86-64-v4), instead of as three clones: gcc's register allocation time grows faster than
-#: linearly with a kernel's length, and gcc 12 vectorises their selects only with AVX-512
-#: masks. Without AVX-512 their entry point falls back to CasADi's scalar code.
+#: linearly with a kernel's length (the full Jacobian: 50 s per clone). Without AVX-512 their
+#: entry point falls back to CasADi's scalar code (an AVX2 clone would vectorise, at +45 s).
 LARGE_KERNEL = 6000
 CLONES = '"arch=x86-64-v4", "arch=x86-64-v3", "default"'
 
