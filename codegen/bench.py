@@ -21,6 +21,7 @@ from rich.table import Table
 from servosizer.machine import Machine
 
 from .build import function_specs
+from .emit_c import count_multiplications
 from .numpy_baseline import numpy_function
 from .to_casadi import chain_function
 
@@ -28,6 +29,9 @@ from .to_casadi import chain_function
 MAP_BUDGET = 3e8
 #: Zen 4 and most AVX2/AVX-512 cores: two 256-bit FMA pipes, 16 double flops per cycle.
 PEAK_FLOPS_PER_CYCLE = 16
+#: Double multiplications a core retires per cycle (two 256-bit FMA pipes; Zen 4 splits
+#: AVX-512 into halves): the multiplication count over this bounds a kernel's time from below.
+MULTIPLICATIONS_PER_CYCLE = 8
 
 
 def workspace_states(machine: Machine, n: int, seed: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -101,7 +105,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     figures: dict[str, dict[str, float | None]] = {}
     for group, names in GROUPS.items():
         console.print(f"timing {group} …")
-        row: dict[str, float | None] = {"operations_per_sample": 0.0}
+        row: dict[str, float | None] = {"operations_per_sample": 0.0, "multiplications_per_sample": 0.0}
         totals = dict.fromkeys(TIMED_PATHS, 0.0)
         numpy_ns: float | None = 0.0
         map_ns = 0.0
@@ -131,6 +135,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
             else:
                 numpy_ns = None  # CasADi's derivatives have no SymPy expression to lambdify
             sx = chain_function(name, spec.chain, spec.inputs, [e for _, e in spec.outputs], spec.jacobian)
+            row["multiplications_per_sample"] += count_multiplications(sx)
             n_map = int(min(samples, max(1000, MAP_BUDGET / function.info.operations)))
             mapped = sx.map(n_map)
             map_args = [a[:n_map].T for a in rows]
@@ -143,6 +148,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
         row["speedup_vs_casadi_map"] = map_ns / one
         row["gflops_1core"] = row["operations_per_sample"] / one
         row["share_of_peak_1core"] = row["gflops_1core"] / (PEAK_FLOPS_PER_CYCLE * ghz)
+        row["multiply_bound_1core_ns"] = row["multiplications_per_sample"] / (MULTIPLICATIONS_PER_CYCLE * ghz)
         row["bytes_per_sample"] = bytes_per_sample
         row["share_of_bandwidth_2core"] = bytes_per_sample / totals["c_2core_ns"] / bandwidth
         figures[group] = row

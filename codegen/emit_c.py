@@ -126,6 +126,16 @@ def count_operations(function: ca.Function) -> int:
     return sum(1 for k in range(function.n_instructions()) if function.instruction_id(k) not in skip)
 
 
+#: Operations that occupy a multiply (FMA) pipe: products, squares, and divisions (one
+#: reciprocal shared, or a divide; counted as one multiplication each, a lower bound).
+MULTIPLY_OPERATIONS = (ca.OP_MUL, ca.OP_SQ, ca.OP_DIV, ca.OP_INV)
+
+
+def count_multiplications(function: ca.Function) -> int:
+    """Instructions that need a multiply pipe (see MULTIPLY_OPERATIONS)."""
+    return sum(1 for k in range(function.n_instructions()) if function.instruction_id(k) in MULTIPLY_OPERATIONS)
+
+
 def _shared_divisors(function: ca.Function) -> Counter:
     """How many divisions use each value as divisor; a value is (work slot, write count)."""
     version: dict[int, int] = defaultdict(int)
