@@ -253,14 +253,15 @@ static inline void ss_sincos(double x, double* s, double* c) {
 def batch_source(function: ca.Function, header: str) -> str:
     """One function's batched kernel and its two strided entry points (a translation unit)."""
     large = count_operations(function) > LARGE_KERNEL
+    body = kernel_body(function)
     out = [header, _prelude(large)]
-    if any(call in ("sin", "cos") for call, _, _ in kernel_body(function)[2]):
+    if any(call in ("sin", "cos") for call, _, _ in body[2]):
         out.append(SINCOS_C)
     for name in SIMD_UNARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double);")
     for name in SIMD_BINARY:
         out.append(f"#pragma omp declare simd notinbranch\ndouble {name}(double, double);")
-    out.append(_kernel(function))
+    out.append(_kernel(function, body))
     out.append(_scalar_declaration(function))
     out.append(_entry(function, scalar=True))
     out.append(_entry(function, scalar=False, fallback=large))
@@ -305,15 +306,16 @@ def _prelude(large: bool) -> str:
 """
 
 
-def _kernel(function: ca.Function) -> str:
+def _kernel(function: ca.Function, body: tuple[list[str], int, list[tuple[str, int, int]]]) -> str:
+    """The batched kernel ``k_<name>`` around the straight-line ``kernel_body``."""
     name = function.name()
-    lines, n_work, hoisted = kernel_body(function)
+    lines, n_work, hoisted = body
     n_in = function.n_in()
     params = ", ".join(
         [f"const double* restrict x{b}, long ldx{b}" for b in range(n_in)] + ["double* restrict y, long ldy, long n"]
     )
     decl = ", ".join(f"w{k}" for k in range(n_work))
-    body = "\n        ".join(lines)
+    statements = "\n        ".join(lines)
     hoisted_loops = "\n".join(_hoisted_loops(hoisted))
     return f"""
 /* {name}: {count_operations(function)} operations per sample. */
@@ -325,7 +327,7 @@ SS_CLONES static void k_{name}({params}) {{
     for (long j = 0; j < m; ++j) {{
         const long i = i0 + j;
         double {decl};
-        {body}
+        {statements}
     }}
   }}
 }}
