@@ -65,18 +65,39 @@ def validate(
         raise error(format_validation_error(exc, source, what, locate)) from None
 
 
-def list_item_locator(data: dict[str, Any], key: str, name_field: str = "name") -> Locator:
-    """A locator that writes ``key[3] 'its name'`` for items of the list ``data[key]``."""
+def item_locator(
+    data: dict[str, Any], label_fields: tuple[str, ...] = ("name",), tags: frozenset[str] = frozenset()
+) -> Locator:
+    """A locator that names list items by a field of theirs: ``task[0] ('pick').move[2] ('lift').to_m``.
+
+    An item is labelled by the first of ``label_fields`` it has; ``tags`` are pydantic's names of
+    the members of a tagged union, left out of the location.
+    """
 
     def locate(location: tuple[Any, ...]) -> str:
-        if len(location) >= 2 and location[0] == key and isinstance(location[1], int):
-            items = data.get(key)
-            name = ""
-            if isinstance(items, list) and location[1] < len(items) and isinstance(items[location[1]], dict):
-                label = items[location[1]].get(name_field)
-                name = f" ({label!r})" if label is not None else ""
-            rest = dotted(location[2:])
-            return f"{key}[{location[1]}]{name}" + (f".{rest}" if location[2:] else "")
-        return dotted(location)
+        parts: list[str] = []
+        items: Any = data
+        k = 0
+        while k < len(location):
+            part = location[k]
+            if isinstance(part, str) and k + 1 < len(location) and isinstance(location[k + 1], int):
+                index = location[k + 1]
+                listed = items.get(part) if isinstance(items, dict) else None
+                item = listed[index] if isinstance(listed, list) and index < len(listed) else None
+                label = f"{part}[{index}]"
+                if isinstance(item, dict):
+                    name = next((item[f] for f in label_fields if item.get(f)), None)
+                    if name is not None:
+                        label += f" ({name!r})"
+                parts.append(label)
+                items = item if isinstance(item, dict) else {}
+                k += 2
+                if k < len(location) and location[k] in tags:
+                    k += 1
+                continue
+            parts.append(str(part))
+            items = items.get(part, {}) if isinstance(items, dict) else {}
+            k += 1
+        return ".".join(parts) or "(top level)"
 
     return locate

@@ -16,7 +16,7 @@ from typing import Annotated
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from ..validation import list_item_locator, parse_toml, read_toml, validate
+from ..validation import item_locator, parse_toml, read_toml, validate
 
 RPM = 2.0 * math.pi / 60.0  # rad/s per rpm
 
@@ -174,8 +174,7 @@ class Catalog:
 
 def parse_catalog(data: dict, source: str) -> Catalog:
     """Validate a catalog given as a nested dict (as read from TOML); errors name the motor."""
-    locate = list_item_locator(data, "motor")
-    return Catalog(validate(CatalogSpec, data, source, "motor catalog", CatalogError, locate), source)
+    return Catalog(validate(CatalogSpec, data, source, "motor catalog", CatalogError, item_locator(data)), source)
 
 
 def load_catalog(path: str | Path | None = None) -> Catalog:

@@ -25,7 +25,7 @@ from ..checks import KinematicsError
 from ..machine import Machine
 from ..names import Q_NAMES
 from ..trajectory import ActuatorMotion, LinearMove, PointToPointMove, sample_times
-from ..validation import parse_toml, read_toml, validate
+from ..validation import item_locator, parse_toml, read_toml, validate
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
@@ -106,6 +106,7 @@ class Dwell(_Move):
 
 
 Move = Annotated[Linear | Joint | Actuator | Dwell, Field(discriminator="type")]
+MOVE_TYPES = frozenset({"linear", "joint", "actuator", "dwell"})
 
 
 class TaskSpec(_Strict):
@@ -181,37 +182,8 @@ def load_tasks(path: str | Path | None = None) -> TaskFile:
 
 def parse_tasks(data: dict, source: str) -> TaskFile:
     """Validate a task file given as a nested dict (as read from TOML); errors name task and move."""
-    return TaskFile(source, validate(TaskFileSpec, data, source, "task file", TaskError, _locate(data)))
-
-
-def _locate(data: dict):
-    """Name tasks and moves in validation errors: ``task[0] 'pick'.move[2] (linear).to_m``."""
-
-    def locate(location: tuple) -> str:
-        parts: list[str] = []
-        items = data
-        k = 0
-        while k < len(location):
-            part = location[k]
-            if isinstance(part, str) and k + 1 < len(location) and isinstance(location[k + 1], int):
-                index = location[k + 1]
-                listed = items.get(part) if isinstance(items, dict) else None
-                item = listed[index] if isinstance(listed, list) and index < len(listed) else None
-                label = f"{part}[{index}]"
-                if isinstance(item, dict) and (item.get("name") or item.get("type")):
-                    label += f" ({item.get('name') or item.get('type')!r})"
-                parts.append(label)
-                items = item if isinstance(item, dict) else {}
-                k += 2
-                if k < len(location) and location[k] in ("linear", "joint", "actuator", "dwell"):
-                    k += 1  # pydantic's tag of the union member
-                continue
-            parts.append(str(part))
-            items = items.get(part, {}) if isinstance(items, dict) else {}
-            k += 1
-        return ".".join(parts) or "(top level)"
-
-    return locate
+    locate = item_locator(data, ("name", "type"), MOVE_TYPES)
+    return TaskFile(source, validate(TaskFileSpec, data, source, "task file", TaskError, locate))
 
 
 # -- execution ------------------------------------------------------------------------------

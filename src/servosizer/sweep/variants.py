@@ -33,7 +33,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from ..validation import list_item_locator, read_toml, validate
+from ..validation import item_locator, read_toml, validate
 
 
 class SweepError(ValueError):
@@ -115,7 +115,7 @@ class Sweep:
 def load_sweep(path: str | Path) -> Sweep:
     path = Path(path)
     data = read_toml(path, SweepError, "sweep file")
-    spec = validate(SweepSpec, data, str(path), "sweep file", SweepError, list_item_locator(data, "parameter", "path"))
+    spec = validate(SweepSpec, data, str(path), "sweep file", SweepError, item_locator(data, ("path",)))
     return Sweep(path.resolve(), spec)
 
 
