@@ -3,13 +3,17 @@ geometry variants; workspace maps against direct calls."""
 
 from __future__ import annotations
 
+import csv
+import json
 import os
 import signal
 
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
+from click.testing import CliRunner
 
+from servosizer.cli import main
 from servosizer.library import StaleCodeError, load_library
 from servosizer.model import parse_model
 from servosizer.sweep.evaluate import SWEEP_FUNCTIONS, evaluate_variant, variant_file
@@ -114,3 +118,20 @@ def test_map_values_agree_with_direct_calls(machine):
             np.testing.assert_allclose(result.peak_nm[i, j], np.max(peaks, axis=0), rtol=1e-14)
     status, _, _ = evaluate_point(machine, primitive, np.array([3.0, 3.0, 0.9]))
     assert status != OK
+
+
+def test_map_command_writes_its_files_as_one_directory(tmp_path):
+    out = tmp_path / "map"
+    args = ["map", "--points", "3", "--x", "0.6", "1.1", "--y", "-0.2", "0.5", "--out", str(out)]
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    assert {p.name for p in out.iterdir()} == {"map.csv", "map.png", "summary.json"}
+    with (out / "map.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    summary = json.loads((out / "summary.json").read_text())
+    assert len(rows) == 9 == sum(summary["points"].values())
+    assert sum(r["status"] == "ok" for r in rows) == summary["points"]["ok"] >= 3
+    peak = max(float(r["M1_peak_nm"]) for r in rows if r["status"] == "ok")
+    assert peak == summary["peak_torque_max_nm"]["M1"]
+    assert CliRunner().invoke(main, [*args[:2], "1", *args[3:]]).exit_code != 0  # too few points: nothing written
+    assert {p.name for p in out.iterdir()} == {"map.csv", "map.png", "summary.json"}

@@ -237,6 +237,7 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
     Torques are the exact inverse dynamics with the model's payload and friction (the sign
     rule); RMS is over the move.
     """
+    from .sizing.motor_checks import rms
     from .trajectory import reference_task
 
     machine = _load_machine(model_path, code_dir)
@@ -279,7 +280,7 @@ def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
                     f"{np.abs(motor_speed[:, k]).max():.1f}",
                     f"{np.abs(motor_accel[:, k]).max():.0f}",
                     f"{np.abs(torque[:, k]).max():.3f}",
-                    f"{np.sqrt(np.mean(torque[:, k] ** 2)):.3f}",
+                    f"{rms(motion.t, torque[:, k]):.3f}",
                 )
             console.print(actuators)
             console.print(motors)
@@ -723,51 +724,32 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
 @click.option("--payload", default=10.0, show_default=True, type=float, help="kg.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), default="servosizer-map", show_default=True)
 def workspace_map_command(
-    model_path, code_dir, z_m, x_range, y_range, points, length, acceleration, speed, payload, out_dir
+    model_path: str | None,
+    code_dir: str | None,
+    z_m: float,
+    x_range: tuple[float, float],
+    y_range: tuple[float, float],
+    points: int,
+    length: float,
+    acceleration: float,
+    speed: float,
+    payload: float,
+    out_dir: str,
 ) -> None:
     """Peak and RMS torque of every motor for short moves along x, y and z, over a grid of TCP positions
     (tool down), with unreachable, singular and out-of-range points marked. Writes map.png, map.csv,
     summary.json."""
-    import json
+    from .report.bundle import write_directory_atomically
+    from .sweep.workspace import Primitive, map_files, workspace_map
 
-    from .files import write_bytes_atomically, write_text_atomically
-    from .report.html import png_bytes
-    from .sweep.workspace import STATUS_NAMES, Primitive, map_figure, workspace_map
-
-    machine = _load_machine(model_path, code_dir)
     if points < 2:
         fail("--points must be at least 2")
+    machine = _load_machine(model_path, code_dir)
     primitive = Primitive(length_m=length, acceleration_m_s2=acceleration, speed_m_s=speed, payload_kg=payload)
     result = workspace_map(machine, np.linspace(*x_range, points), np.linspace(*y_range, points), z_m, primitive)
-    out = Path(out_dir)
-    rows = []
-    for i, y in enumerate(result.y_m):
-        for j, x in enumerate(result.x_m):
-            rows.append(
-                [f"{x!r}", f"{y!r}", f"{z_m!r}", STATUS_NAMES[int(result.status[i, j])]]
-                + [repr(float(v)) for v in result.peak_nm[i, j]]
-                + [repr(float(v)) for v in result.rms_nm[i, j]]
-            )
-    header = [
-        "x_m",
-        "y_m",
-        "z_m",
-        "status",
-        *(f"M{k}_peak_nm" for k in range(1, 7)),
-        *(f"M{k}_rms_nm" for k in range(1, 7)),
-    ]
-    write_table_atomically(out / "map.csv", header, rows)
-    write_bytes_atomically(out / "map.png", png_bytes(map_figure(result)))
-    counts = {name: int((result.status == code).sum()) for code, name in STATUS_NAMES.items()}
-    summary = {
-        "plane_z_m": z_m,
-        "points": counts,
-        "peak_torque_max_nm": {f"M{k + 1}": float(np.nanmax(result.peak_nm[:, :, k])) for k in range(6)}
-        if counts["ok"]
-        else None,
-    }
-    write_text_atomically(out / "summary.json", json.dumps(summary, indent=2) + "\n")
-    Console().print(f"{counts}; map: {out / 'map.png'}, {out / 'map.csv'}")
+    files, counts = map_files(result)
+    target = write_directory_atomically(out_dir, files)
+    Console().print(f"{counts}; map: {target / 'map.png'}, {target / 'map.csv'}")
 
 
 def _choose_motors(machine: Machine, tasks: list, catalog, motors: str | None) -> tuple[list, str]:

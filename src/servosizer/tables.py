@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,13 +61,18 @@ def read_table(path: str | Path) -> Table:
     return Table(str(path), header, rows)
 
 
-def write_table_atomically(path: str | Path, header: Sequence[str], rows: Sequence[Sequence[str]]) -> None:
-    """Write the whole CSV at once (temporary file, then rename): no partial output ever."""
+def csv_text(header: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
+    """A CSV file's text: the header, then the rows (cells quoted where the csv module needs it)."""
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
     writer.writerows(rows)
-    write_text_atomically(path, buffer.getvalue())
+    return buffer.getvalue()
+
+
+def write_table_atomically(path: str | Path, header: Sequence[str], rows: Sequence[Sequence[str]]) -> None:
+    """Write the whole CSV at once (temporary file, then rename): no partial output ever."""
+    write_text_atomically(path, csv_text(header, rows))
 
 
 def extend_table(table: Table, names: Sequence[str], values: np.ndarray) -> tuple[list[str], list[list[str]]]:

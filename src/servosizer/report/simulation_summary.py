@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 from typing import Any
 
 import numpy as np
@@ -12,6 +11,7 @@ from ..machine import Machine
 from ..names import Q_NAMES
 from ..simulation.simulate import SimulationResult
 from ..sizing.motor_checks import rms
+from ..tables import csv_text
 
 
 def simulation_record(result: SimulationResult) -> dict[str, Any]:
@@ -73,8 +73,8 @@ SIMULATION_COLUMNS = (
 
 
 def simulation_csv(results: list[SimulationResult]) -> str:
-    buffer = io.StringIO()
-    buffer.write(",".join(SIMULATION_COLUMNS) + "\n")
+    """Every integrator sample of every task: state, reference, tracking errors, motor speeds and torques."""
+    rows = []
     for r in results:
         numbers = np.column_stack(
             [
@@ -90,7 +90,5 @@ def simulation_csv(results: list[SimulationResult]) -> str:
                 r.torque_limit_nm,
             ]
         )
-        name = r.task.name.replace(",", ";")
-        for row in numbers:
-            buffer.write(name + "," + ",".join(repr(float(x)) for x in row) + "\n")
-    return buffer.getvalue()
+        rows.extend([r.task.name, *map(repr, values)] for values in numbers.tolist())
+    return csv_text(SIMULATION_COLUMNS, rows)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -14,6 +13,7 @@ from ..machine import Machine
 from ..names import Q_NAMES
 from ..sizing.motor_checks import CHECK_TITLES, CHECKS, NOT_CHECKED, CheckResult, rms
 from ..sizing.selection import AXES, Candidate, Sizing
+from ..tables import csv_text
 
 
 @dataclass(frozen=True)
@@ -154,13 +154,12 @@ SAMPLE_COLUMNS = (
 
 def samples_csv(sizing: Sizing) -> str:
     """Every sample of every task with the chosen motors: state, motor speeds, torques, friction bands."""
-    buffer = io.StringIO()
-    buffer.write(",".join(SAMPLE_COLUMNS) + "\n")
+    rows = []
     for d in sizing.dynamics:
         task = d.task
         move = np.empty(task.t.size, dtype=object)
         for segment in task.segments:
-            move[segment.first : segment.stop] = segment.label.replace(",", ";").replace('"', "'")
+            move[segment.first : segment.stop] = segment.label
         numbers = np.column_stack(
             [
                 task.t,
@@ -173,10 +172,8 @@ def samples_csv(sizing: Sizing) -> str:
                 d.result.vector("band", tuple("123456")),
             ]
         )
-        name = task.name.replace(",", ";")
-        for k in range(task.t.size):
-            buffer.write(f"{name},{move[k]}," + ",".join(repr(float(x)) for x in numbers[k]) + "\n")
-    return buffer.getvalue()
+        rows.extend([task.name, move[k], *map(repr, values)] for k, values in enumerate(numbers.tolist()))
+    return csv_text(SAMPLE_COLUMNS, rows)
 
 
 __all__ = ["AXES", "SAMPLE_COLUMNS", "Sources", "samples_csv", "summary_dict"]

@@ -183,7 +183,7 @@ def check_motor(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float
     rise = thermal_rise(t, heating, motor.thermal_time_constant_s, demand.repeat)
     k = int(np.argmax(rise))
     above = torque > s1
-    time_above = float(np.sum(np.diff(t) * 0.5 * (above[1:].astype(float) + above[:-1])))
+    time_above = float(np.trapezoid(above.astype(float), t))
     results["thermal"] = CheckResult(
         "thermal",
         float(rise[k]),

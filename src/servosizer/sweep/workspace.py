@@ -3,6 +3,7 @@ TCP positions, with the unreachable, singular and range-limited points marked.""
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 
 import matplotlib
@@ -16,6 +17,9 @@ from matplotlib.figure import Figure
 from ..checks import RangeLimitError, SingularityError, UnreachableError
 from ..drives import DriveParameters
 from ..machine import Machine
+from ..report.html import png_bytes
+from ..sizing.motor_checks import rms
+from ..tables import csv_text
 from ..trajectory import TOOL_DOWN, LinearMove
 
 #: Status of a grid point.
@@ -63,7 +67,7 @@ class WorkspaceMap:
 def evaluate_point(machine: Machine, primitive: Primitive, centre: np.ndarray, drive: DriveParameters | None = None):
     """(status, peak |M| (6), RMS M (6)) over the primitive's moves at one TCP position."""
     peak = np.zeros(6)
-    rms = np.zeros(6)
+    rms_nm = np.zeros(6)
     for move in primitive.moves(centre):
         try:
             motion = move.actuator_motion(machine, primitive.rate_hz)
@@ -76,10 +80,9 @@ def evaluate_point(machine: Machine, primitive: Primitive, centre: np.ndarray, d
         torque = machine.motor_torques(
             motion.q, motion.qd, motion.qdd, drive=drive, payload_kg=primitive.payload_kg, check=False
         )
-        duration = float(motion.t[-1] - motion.t[0])
         peak = np.maximum(peak, np.abs(torque).max(axis=0))
-        rms = np.maximum(rms, np.sqrt(np.trapezoid(torque**2, motion.t, axis=0) / duration))
-    return OK, peak, rms
+        rms_nm = np.maximum(rms_nm, [rms(motion.t, torque[:, k]) for k in range(6)])
+    return OK, peak, rms_nm
 
 
 def workspace_map(
@@ -93,15 +96,39 @@ def workspace_map(
     primitive = primitive or Primitive()
     x_m, y_m = np.asarray(x_m, dtype=float), np.asarray(y_m, dtype=float)
     peak = np.full((y_m.size, x_m.size, 6), np.nan)
-    rms = np.full_like(peak, np.nan)
+    rms_grid = np.full_like(peak, np.nan)
     status = np.zeros((y_m.size, x_m.size), dtype=int)
     for i, y in enumerate(y_m):
         for j, x in enumerate(x_m):
             code, p, r = evaluate_point(machine, primitive, np.array([x, y, z_m]), drive)
             status[i, j] = code
             if code == OK:
-                peak[i, j], rms[i, j] = p, r
-    return WorkspaceMap(x_m, y_m, z_m, peak, rms, status, primitive)
+                peak[i, j], rms_grid[i, j] = p, r
+    return WorkspaceMap(x_m, y_m, z_m, peak, rms_grid, status, primitive)
+
+
+def map_files(result: WorkspaceMap) -> tuple[dict[str, bytes], dict[str, int]]:
+    """The map's files (map.csv, map.png, summary.json) by name, and the point count per status."""
+    rows = [
+        [repr(float(x)), repr(float(y)), repr(float(result.z_m)), STATUS_NAMES[int(result.status[i, j])]]
+        + [repr(float(v)) for v in result.peak_nm[i, j]]
+        + [repr(float(v)) for v in result.rms_nm[i, j]]
+        for i, y in enumerate(result.y_m)
+        for j, x in enumerate(result.x_m)
+    ]
+    header = ["x_m", "y_m", "z_m", "status", *(f"M{k}_peak_nm" for k in range(1, 7))]
+    header += [f"M{k}_rms_nm" for k in range(1, 7)]
+    counts = {name: int((result.status == code).sum()) for code, name in STATUS_NAMES.items()}
+    peak_max = {f"M{k + 1}": float(np.nanmax(result.peak_nm[:, :, k])) for k in range(6)} if counts["ok"] else None
+    summary = {"plane_z_m": result.z_m, "points": counts, "peak_torque_max_nm": peak_max}
+    figure = map_figure(result)
+    files = {
+        "map.csv": csv_text(header, rows).encode(),
+        "map.png": png_bytes(figure),
+        "summary.json": (json.dumps(summary, indent=2) + "\n").encode(),
+    }
+    plt.close(figure)
+    return files, counts
 
 
 def map_figure(result: WorkspaceMap, limits_nm: list[float] | None = None) -> Figure:
