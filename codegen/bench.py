@@ -97,7 +97,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     # The drive parameters as the API passes them (one row shared by every sample, stride 0),
     # and as per-sample column-major copies (a payload or motor changing along the samples).
     shared = {"q": np.asfortranarray(q), "qd": np.asfortranarray(qd), "qdd": np.asfortranarray(qdd)}
-    shared |= {"drive": drive, "friction": friction}
+    shared.update(drive=drive, friction=friction)
     column = shared | {"drive": np.asfortranarray(drive), "friction": np.asfortranarray(friction)}
     specs = {s.name: s for s in function_specs(machine.model)}
     bandwidth = memory_bandwidth_gb_s()
@@ -228,10 +228,10 @@ def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: 
     table = Table(title=f"forward dynamics, N = {samples:,}: ns per sample (best of {repeats})")
     columns = {
         "forward kernel, 1 core": "forward_kernel_1core_ns",
-        "2 cores": "forward_kernel_2core_ns",
+        "forward kernel, 2 cores": "forward_kernel_2core_ns",
         "API (checks off, allocating)": "forward_dynamics_api_ns",
         "baseline: A, b kernel 1 core": "inertia_and_bias_kernel_1core_ns",
-        "2 cores ": "inertia_and_bias_kernel_2core_ns",
+        "A, b kernel 2 cores": "inertia_and_bias_kernel_2core_ns",
         "+ NumPy solve": "numpy_solve_of_A_b_ns",
         "A by Orin-Walker (7 ID calls)": "orin_walker_inertia_ns",
     }

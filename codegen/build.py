@@ -97,11 +97,11 @@ def generate_sources(model: Model, functions: Collection[str] | None = None) -> 
         if unknown:
             raise ValueError(f"unknown function(s) {unknown}; choose from {[spec.name for spec in specs]}")
         specs = [spec for spec in specs if spec.name in functions]
-    functions = casadi_functions(specs)
+    compiled = casadi_functions(specs)
     seconds = time.perf_counter() - start
     signatures = []
     manifest_functions = []
-    for spec, function in zip(specs, functions, strict=True):
+    for spec, function in zip(specs, compiled, strict=True):
         n_ops = count_operations(function)
         blocks = tuple((block, len(symbols)) for block, symbols in spec.inputs)
         names = spec.output_names()
@@ -125,7 +125,7 @@ def generate_sources(model: Model, functions: Collection[str] | None = None) -> 
     }
     text_header = header(model)
     files: dict[str, str] = {}
-    for function in functions:
+    for function in compiled:
         files[f"batch_{function.name()}.c"] = batch_source(function, text_header)
         files[f"casadi_{function.name()}.c"] = casadi_source(function, text_header)
     files["batch_sincos.c"] = sincos_source(text_header)

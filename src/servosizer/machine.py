@@ -86,15 +86,17 @@ class Machine:
         return cls(model, load_library(model, code_dir))
 
     def random_states(self, n: int, seed: int = 0, condition_max: float = 200.0) -> np.ndarray:
-        """n random q (N, 6) inside the ranges, theta5 > 0, passive joints in range, well conditioned."""
+        """n random q (N, 6) inside the ranges, theta5 on the model's wrist branch, passive joints in
+        range, well conditioned."""
         rng = np.random.default_rng(seed)
+        branch = self.model.spec.branches.wrist_theta5_sign
         names = ("s1", "s2", "s3", "theta4", "theta5", "theta6")
         lo = np.array([self.limits[k][0] for k in names])
         hi = np.array([self.limits[k][1] for k in names])
         out = np.empty((0, 6))
         while out.shape[0] < n:
             q = lo + (hi - lo) * rng.uniform(0.05, 0.95, (4 * n, 6))
-            q[:, 4] = np.maximum(np.abs(q[:, 4]), 0.2)
+            q[:, 4] = branch * np.maximum(np.abs(q[:, 4]), 0.2)
             r = self.direct_kinematics(q, check=False)
             ok = np.isfinite(r.array).all(axis=1) & (r["cond_arm"] < condition_max) & (r["cond_wrist"] < condition_max)
             for name in ("theta1", "beta", "alpha"):
