@@ -25,6 +25,7 @@ from ..drives import DriveParameters
 from ..machine import Machine
 from ..names import DRIVE_PARAMETER_NAMES
 from ..sizing.catalog import RPM, Motor
+from ..sizing.motor_checks import rms, time_average
 from ..sizing.tasks import TaskMotion
 
 #: Commercial ball-screw leads (m) and gear ratios of a wrist drive's first stage.
@@ -101,14 +102,14 @@ class DesignProblem:
                 absw = np.abs(w)
                 sign_w = np.sign(w)
                 # RMS utilisation over S1 at the mean speed
-                rms = math.sqrt(float(np.trapezoid(tau**2, t)) / duration)
-                d_rms = np.trapezoid(tau[:, None] * dtau, t, axis=0) / duration / max(rms, 1e-300)
-                mean = float(np.trapezoid(absw, t)) / duration
+                tau_rms = rms(t, tau)
+                d_rms = np.trapezoid(tau[:, None] * dtau, t, axis=0) / duration / max(tau_rms, 1e-300)
+                mean = time_average(t, absw)
                 d_mean = np.trapezoid(sign_w[:, None] * dw, t, axis=0) / duration
                 s1 = float(motor.continuous_torque_at(np.array([mean]))[0])
                 d_s1 = float(_slopes(motor.continuous_curve_rpm_nm, np.array([mean]))[0]) * d_mean
-                objective += rms / s1 / n_tasks
-                d_objective += (d_rms / s1 - rms * d_s1 / s1**2) / n_tasks
+                objective += tau_rms / s1 / n_tasks
+                d_objective += (d_rms / s1 - tau_rms * d_s1 / s1**2) / n_tasks
                 # peak utilisation per sample, smoothly maximised
                 peak = np.maximum(motor.peak_torque_at(w), 1e-9)  # beyond max speed: the speed check binds
                 d_peak = _slopes(motor.peak_curve_rpm_nm, w)[:, None] * sign_w[:, None] * dw

@@ -16,6 +16,7 @@ from ..machine import Machine
 from ..sizing.catalog import Catalog, Motor
 from ..sizing.selection import drive_for_motors, select_motors
 from ..sizing.tasks import TaskMotion
+from ..trajectory import Profile
 from .drive_design import DesignProblem, optimise_drives
 from .path import LinearPath
 from .timing import TimingProblem, TimingResult, fastest_profile, time_optimal
@@ -115,11 +116,10 @@ def timing_study(
     walls["time_optimal"] = time.perf_counter() - started
     acceleration, speed = given
     length = path.length_m
-    v_given = min(speed, np.sqrt(acceleration * length)) if speed else np.sqrt(acceleration * length)
     given_result = TimingResult(
         "trapezoidal" if speed else "triangular",
         np.zeros(0),
-        length / v_given + v_given / acceleration,
+        Profile(length, acceleration, speed).duration,
         {"acceleration_m_s2": acceleration, **({"speed_m_s": speed} if speed else {})},
         {"solver": "as given in the task"},
     )

@@ -256,8 +256,7 @@ class TimingProblem:
             *[(1 - weight[p]) * b[interval[p]] + weight[p] * b[interval[p] + 1] for p in range(points)]
         )
         speed_point = ca.sqrt(b_point + 1e-12)
-        root = ca.sqrt(b + 1e-12)
-        dt = 2.0 * self.ds / (root[:-1] + root[1:])
+        dt = _interval_times(self.ds, b)
         total = ca.sum1(dt)
         rest = np.zeros(points)
         rest[0] = rest[-1] = 1.0
@@ -312,14 +311,15 @@ class TimingResult:
         return t, np.clip(s, 0.0, problem.path.length_m), sd, a[j]
 
 
-def _duration_mx(problem: TimingProblem, b: ca.MX) -> ca.MX:
+def _interval_times(ds: float, b: ca.SX | ca.MX) -> ca.SX | ca.MX:
+    """The time over each interval, 2 Δs / (ṡ_j + ṡ_{j+1}), for symbolic b (kept off 0 for the gradient)."""
     root = ca.sqrt(b + 1e-12)
-    return ca.sum1(2.0 * problem.ds / (root[:-1] + root[1:]))
+    return 2.0 * ds / (root[:-1] + root[1:])
 
 
 def _solve(problem: TimingProblem, x: ca.MX, b: ca.MX, x0: np.ndarray, lbx, ubx, extra_g=None) -> tuple:
     g = problem.constraints(b)
-    total = _duration_mx(problem, b)  # apart from the torques: its gradient needs no dynamics
+    total = ca.sum1(_interval_times(problem.ds, b))  # apart from the torques: its gradient needs no dynamics
     constraints = [g] if extra_g is None else [g, extra_g]
     gg = ca.vertcat(*constraints)
     nlp = {"x": x, "f": total, "g": gg}

@@ -3,14 +3,13 @@ and the brute-force grid search the optimiser must beat."""
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..sizing.motor_checks import AxisDemand, check_motor
-from ..trajectory import LinearMove
+from ..trajectory import LinearMove, Profile
 from .timing import TimingProblem, TimingResult
 
 #: The checks the timing optimisation constrains (the others do not depend on the timing).
@@ -104,12 +103,12 @@ def grid_search(
     feasible = 0
     for i, a in enumerate(accelerations_m_s2):
         for j, v in enumerate(speeds_m_s):
-            v_eff = min(float(v), math.sqrt(a * length))
+            profile = Profile(length, float(a), float(v))
             candidate = TimingResult(
                 "trapezoidal",
                 np.zeros(0),
-                length / v_eff + v_eff / a,
-                {"acceleration_m_s2": float(a), "speed_m_s": float(v_eff)},
+                profile.duration,
+                {"acceleration_m_s2": float(a), "speed_m_s": profile.peak_speed},
                 {},
             )
             if verify(problem, candidate, rate_hz).passed:
