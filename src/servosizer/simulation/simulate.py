@@ -107,8 +107,7 @@ class SimulationResult:
 
     def saturation_time_s(self) -> np.ndarray:
         """Per motor, the time the command exceeds the motor's envelope (trapezoidal over the samples)."""
-        mask = self.saturated.astype(float)
-        return 0.5 * np.sum(np.diff(self.t)[:, None] * (mask[1:] + mask[:-1]), axis=0)
+        return np.trapezoid(self.saturated.astype(float), self.t, axis=0)
 
 
 class _Plant:
@@ -126,17 +125,21 @@ class _Plant:
         self.evaluations = 0
 
     def loads(self, t: float, q: np.ndarray, qd: np.ndarray):
+        """A and b (only for a controller that uses the model; else None), the command, the torque
+        applied after saturation, the limits and the motor speeds."""
         payload = self.reference.payload_at(t)
-        a, b = inertia_and_bias(
-            self.machine,
-            q,
-            qd,
-            drive=self.drive,
-            payload_kg=payload,
-            friction=self.friction,
-            friction_speed_scale_rad_s=self.scale,
-            check=False,
-        )
+        a = b = None
+        if self.controller.uses_model:
+            a, b = inertia_and_bias(
+                self.machine,
+                q,
+                qd,
+                drive=self.drive,
+                payload_kg=payload,
+                friction=self.friction,
+                friction_speed_scale_rad_s=self.scale,
+                check=False,
+            )
         q_ref, qd_ref, qdd_ref = self.reference(t)
         command = self.controller.torque(q, qd, q_ref, qd_ref, qdd_ref, payload, a, b)
         speed = qd @ self.motor_from_actuator.T
