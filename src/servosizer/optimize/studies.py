@@ -108,7 +108,7 @@ def timing_study(
     triangular = fastest_profile(problem, "triangular")
     walls["triangular"] = time.perf_counter() - started
     started = time.perf_counter()
-    trapezoidal = fastest_profile(problem, "trapezoidal")
+    trapezoidal = fastest_profile(problem, "trapezoidal", triangle=triangular)
     walls["trapezoidal"] = time.perf_counter() - started
     best = min(trapezoidal, triangular, key=lambda r: r.duration_s)
     started = time.perf_counter()

@@ -374,12 +374,16 @@ def profile_b(problem: TimingProblem, acceleration, speed=None):
 
 
 def fastest_profile(
-    problem: TimingProblem, kind: str = "trapezoidal", starts: list[tuple[float, ...]] | None = None
+    problem: TimingProblem,
+    kind: str = "trapezoidal",
+    starts: list[tuple[float, ...]] | None = None,
+    triangle: TimingResult | None = None,
 ) -> TimingResult:
     """The acceleration (and cruise speed) of the fastest feasible trapezoid (or triangle).
 
     The trapezoid's b = min(2 a s, v², 2 a (L - s)) has kinks, so IPOPT runs from several starts
-    (the fastest triangle's acceleration and peak speed among them) and the best is kept.
+    (the fastest triangle's acceleration and peak speed among them: pass ``triangle`` when it is
+    known, else it is found first) and the best is kept.
     """
     if kind not in ("trapezoidal", "triangular"):
         raise ValueError(f"kind must be 'trapezoidal' or 'triangular', got {kind!r}")
@@ -393,7 +397,7 @@ def fastest_profile(
     else:
         x = ca.MX.sym("x", 2)
         b = profile_b(problem, x[0], x[1])
-        triangle = fastest_profile(problem, "triangular")
+        triangle = triangle or fastest_profile(problem, "triangular")
         a_tri = triangle.parameters["acceleration_m_s2"]
         v_low = float(np.sqrt(np.min(upper[1:-1])))
         candidates = starts or [(a_tri, math.sqrt(a_tri * length)), (1.0, 0.5 * v_low), (2.0 * a_tri, 0.5 * v_low)]

@@ -25,8 +25,8 @@ from ..checks import KinematicsError
 from ..library import load_library
 from ..machine import Machine
 from ..model import ModelError, load_model, parse_model
+from ..report.summary import axis_figures
 from ..sizing.catalog import load_catalog
-from ..sizing.motor_checks import rms
 from ..sizing.selection import SizingError, drive_for_motors, select_motors
 from ..sizing.tasks import TaskError, TaskFile, load_tasks, task_motions
 from .variants import Variant
@@ -127,10 +127,10 @@ def evaluate_variant(
             missing = [s.axis for s in sizing.selections if s.chosen is None]
             raise SizingError(f"no catalog motor passes on {', '.join(missing)}")
         for k, selection in enumerate(sizing.selections):
-            n = str(k + 1)
-            row[f"M{n}_motor"] = selection.chosen.motor.name
-            row[f"M{n}_peak_torque_nm"] = max(float(abs(d.result[f"M{n}"]).max()) for d in sizing.dynamics)
-            row[f"M{n}_rms_torque_nm"] = max(rms(d.task.t, d.result[f"M{n}"]) for d in sizing.dynamics)
+            figures = axis_figures(sizing, k)
+            row[f"M{k + 1}_motor"] = selection.chosen.motor.name
+            row[f"M{k + 1}_peak_torque_nm"] = figures["peak_torque_nm"]
+            row[f"M{k + 1}_rms_torque_nm"] = figures["rms_torque_nm"]
         row["total_rated_power_w"] = float(sum(s.chosen.motor.rated_power_w for s in sizing.selections))
         row["cycle_time_s"] = float(sum(d.task.duration_s for d in sizing.dynamics))
         row["fastest_time_s"] = _fastest_time(machine, task_file, tasks, [s.chosen.motor for s in sizing.selections])
@@ -155,7 +155,8 @@ def _fastest_time(machine: Machine, task_file: TaskFile, tasks, motors) -> float
     payload = float(tasks[0].payload_kg[0])
     problem = TimingProblem(machine, found[0], motors, drive_for_motors(machine, motors), payload, 30, 0.97)
     try:
-        return min(fastest_profile(problem, kind).duration_s for kind in ("triangular", "trapezoidal"))
+        triangle = fastest_profile(problem, "triangular")
+        return min(triangle.duration_s, fastest_profile(problem, "trapezoidal", triangle=triangle).duration_s)
     except OptimizationError:
         return float("nan")
 
