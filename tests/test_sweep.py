@@ -17,6 +17,7 @@ from servosizer.cli import main
 from servosizer.library import StaleCodeError, load_library
 from servosizer.model import parse_model
 from servosizer.sweep.evaluate import SWEEP_FUNCTIONS, evaluate_variant, variant_file
+from servosizer.sweep.report import pareto_mask
 from servosizer.sweep.run import run_sweep
 from servosizer.sweep.variants import SweepError, load_sweep
 from servosizer.sweep.workspace import OK, Primitive, evaluate_point, workspace_map
@@ -135,3 +136,9 @@ def test_map_command_writes_its_files_as_one_directory(tmp_path):
     assert peak == summary["peak_torque_max_nm"]["M1"]
     assert CliRunner().invoke(main, [*args[:2], "1", *args[3:]]).exit_code != 0  # too few points: nothing written
     assert {p.name for p in out.iterdir()} == {"map.csv", "map.png", "summary.json"}
+
+
+def test_pareto_front_keeps_variants_that_differ_only_in_rounding():
+    cost = np.array([1750.0, 2250.0, 1750.0, 2250.0, 2500.0])
+    time_s = np.array([1.0834111474257107, 0.8235293895931313, 1.0834111474256478, 0.82352938959341, 1.0])
+    assert pareto_mask(cost, time_s).tolist() == [True, True, True, True, False]

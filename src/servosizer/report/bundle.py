@@ -23,7 +23,7 @@ from . import drawing, figures
 from .html import png_bytes, render, render_report
 from .simulation_figures import torque_figure, tracking_figure
 from .simulation_summary import simulation_csv, simulation_summary
-from .summary import Sources, samples_csv, summary_dict
+from .summary import Sources, model_record, samples_csv, summary_dict
 
 
 def report_files(
@@ -93,7 +93,7 @@ def optimization_files(
     figures_png = _render_figures(pictures, None)
     summary = {
         "servosizer_version": __version__,
-        "model": {"name": machine.model.name, "source": sources["model"], "sha256": machine.model.hash},
+        "model": model_record(machine, sources["model"]),
         "task_file": sources["tasks"],
         "motors_from": sources["motors"],
         "timing": timing.record() if timing is not None else None,

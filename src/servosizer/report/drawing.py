@@ -10,18 +10,12 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..machine import Machine, Result
+from ..machine import Machine
 from ..sizing.tasks import TaskMotion
 
 #: Drawn length of a cylinder housing and of a rod, as multiples of their centre-of-mass distances.
 HOUSING_PER_COM = 2.0
 ROD_PER_COM = 2.0
-
-
-def _frame(poses: Result, body: str, sample: int) -> tuple[np.ndarray, np.ndarray]:
-    rotation = np.array([[poses[f"{body}.r{i}{j}"][sample] for j in range(1, 4)] for i in range(1, 4)])
-    origin = np.array([poses[f"{body}.origin_{c}"][sample] for c in "xyz"])
-    return rotation, origin
 
 
 def skeleton(machine: Machine, q: np.ndarray) -> dict[str, list[np.ndarray]]:
@@ -31,7 +25,7 @@ def skeleton(machine: Machine, q: np.ndarray) -> dict[str, list[np.ndarray]]:
     points = spec.points
 
     def at(body: str, local: list[float] | np.ndarray) -> np.ndarray:
-        rotation, origin = _frame(poses, body, 0)
+        rotation, origin = poses.rotation(f"{body}.")[0], poses.vector(f"{body}.origin_")[0]
         return rotation @ np.asarray(local, dtype=float) + origin
 
     lines: dict[str, list[np.ndarray]] = {}

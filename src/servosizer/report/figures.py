@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from ..sizing.catalog import RPM, Motor
 from ..sizing.motor_checks import ADVISORY, CHECK_SHORT, CHECKS
 from ..sizing.selection import AXES, Sizing, TaskDynamics
+from .summary import worst_checks
 
 TASK_COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
 
@@ -92,10 +93,11 @@ def _operating_curve(ax, dynamics: TaskDynamics, axis: int, colour: str) -> None
     ax.plot(speed, torque, color=colour, lw=1.6, label="operating curve")
     rest = band > 0
     if rest.any():
+        every = max(1, int(rest.sum()) // 20)  # about 20 bars
         ax.errorbar(
-            speed[rest][:: max(1, rest.sum() // 20)],
-            torque[rest][:: max(1, rest.sum() // 20)],
-            yerr=band[rest][:: max(1, rest.sum() // 20)],
+            speed[rest][::every],
+            torque[rest][::every],
+            yerr=band[rest][::every],
             fmt="none",
             ecolor=colour,
             alpha=0.4,
@@ -224,8 +226,9 @@ def utilisation_figure(sizing: Sizing) -> Figure:
     for axis, selection in enumerate(sizing.selections):
         if selection.chosen is None:
             continue
+        worst = worst_checks(selection.chosen)
         for j, check in enumerate(CHECKS):
-            data[axis, j] = 100.0 * max(results[check].utilisation for results in selection.chosen.checks.values())
+            data[axis, j] = 100.0 * worst[check][1].utilisation
     fig, ax = plt.subplots(figsize=(10, 3.6))
     shown = np.clip(np.nan_to_num(data, nan=0.0), 0, 150)
     image = ax.imshow(shown, cmap="RdYlGn_r", vmin=0, vmax=150, aspect="auto")

@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from ..sizing.motor_checks import CHECK_SHORT, CHECK_TITLES, CHECKS
 from ..sizing.selection import AXES, Sizing
+from .summary import worst_checks
 
 
 def png_bytes(figure: Figure, dpi: int = 100) -> bytes:
@@ -37,9 +38,7 @@ def candidate_rows(sizing: Sizing) -> dict[str, list[dict[str, Any]]]:
         rows = []
         for candidate in selection.candidates:
             utilisation = {}
-            for check in CHECKS:
-                results = [r[check] for r in candidate.checks.values()]
-                worst = max(results, key=lambda r: r.utilisation)
+            for check, (_, worst) in worst_checks(candidate).items():
                 utilisation[check] = {"value": worst.utilisation, "fail": not worst.passed and not worst.advisory}
             rows.append(
                 {

@@ -12,6 +12,7 @@ from ..names import Q_NAMES
 from ..simulation.simulate import SimulationResult
 from ..sizing.motor_checks import rms
 from ..tables import csv_text
+from .summary import model_record
 
 
 def simulation_record(result: SimulationResult) -> dict[str, Any]:
@@ -49,7 +50,7 @@ def simulation_record(result: SimulationResult) -> dict[str, Any]:
 def simulation_summary(results: list[SimulationResult], machine: Machine, sources: dict[str, str]) -> dict[str, Any]:
     return {
         "servosizer_version": __version__,
-        "model": {"name": machine.model.name, "source": sources["model"], "sha256": machine.model.hash},
+        "model": model_record(machine, sources["model"]),
         "task_file": sources["tasks"],
         "motors_from": sources["motors"],
         "controller": results[0].controller,

@@ -25,6 +25,12 @@ class Sources:
     catalog: str
 
 
+def model_record(machine: Machine, source: str) -> dict[str, str]:
+    """The model a result came from: name, file and hash (with the version of servosizer, every
+    summary.json starts with it)."""
+    return {"name": machine.model.name, "source": source, "sha256": machine.model.hash}
+
+
 def _finite(value: float) -> float | None:
     """JSON has no infinity: an unbounded utilisation is written as null."""
     return float(value) if math.isfinite(value) else None
@@ -114,7 +120,7 @@ def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str
     return {
         "servosizer_version": __version__,
         "complete": sizing.complete,
-        "model": {"name": machine.model.name, "source": sources.model, "sha256": machine.model.hash},
+        "model": model_record(machine, sources.model),
         "catalog": {"name": sizing.catalog.name, "source": sources.catalog, "motors": len(sizing.catalog)},
         "tasks": [
             {

@@ -22,6 +22,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from ..checks import KinematicsError
+from ..files import write_bytes_atomically
 from ..library import load_library
 from ..machine import Machine
 from ..model import ModelError, load_model, parse_model
@@ -161,16 +162,13 @@ def _fastest_time(machine: Machine, task_file: TaskFile, tasks, motors) -> float
         return float("nan")
 
 
+def parquet_bytes(table: pa.Table) -> bytes:
+    """A table as the bytes of a Parquet file."""
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
 def write_row(out: Path, row: dict[str, Any]) -> None:
     """One variant's row as its own Parquet file, written to a temporary name and renamed."""
-    path = variant_file(out, row["variant"])
-    path.parent.mkdir(parents=True, exist_ok=True)
-    table = pa.Table.from_pylist([row])
-    descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    os.close(descriptor)
-    try:
-        pq.write_table(table, temporary)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    write_bytes_atomically(variant_file(out, row["variant"]), parquet_bytes(pa.Table.from_pylist([row])))

@@ -19,12 +19,14 @@ from matplotlib.figure import Figure
 from ..files import write_text_atomically
 
 
-def pareto_mask(cost: np.ndarray, time_s: np.ndarray) -> np.ndarray:
-    """Points no other point beats in both (lower power and shorter time)."""
+def pareto_mask(cost: np.ndarray, time_s: np.ndarray, rtol: float = 1e-9) -> np.ndarray:
+    """Points no other point beats in both (lower power and shorter time); values within ``rtol``
+    are ties (variants that differ only in rounding are all on the front, not hidden behind each other)."""
     keep = np.ones(cost.size, dtype=bool)
     for i in range(cost.size):
-        dominated = (cost <= cost[i]) & (time_s <= time_s[i]) & ((cost < cost[i]) | (time_s < time_s[i]))
-        keep[i] = not dominated.any()
+        no_worse = (cost <= cost[i] + rtol * abs(cost[i])) & (time_s <= time_s[i] + rtol * abs(time_s[i]))
+        better = (cost < cost[i] - rtol * abs(cost[i])) | (time_s < time_s[i] - rtol * abs(time_s[i]))
+        keep[i] = not (no_worse & better).any()
     return keep
 
 
@@ -36,7 +38,8 @@ def pareto_figure(table: pa.Table) -> Figure:
         power = np.array([r["total_rated_power_w"] for r in feasible])
         fastest = np.array([r["fastest_time_s"] for r in feasible])
         front = pareto_mask(power, fastest)
-        ax.scatter(fastest[~front], power[~front], color="0.6", s=25, label="variant")
+        if not front.all():
+            ax.scatter(fastest[~front], power[~front], color="0.6", s=25, label="variant off the front")
         order = np.argsort(fastest[front])
         ax.plot(fastest[front][order], power[front][order], "o-", color="tab:red", label="Pareto front")
         labels: dict[tuple[float, float], list[str]] = {}

@@ -16,7 +16,8 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from .evaluate import evaluate_variant, variant_file
+from ..files import write_bytes_atomically
+from .evaluate import evaluate_variant, parquet_bytes, variant_file
 from .variants import Sweep
 
 
@@ -94,7 +95,5 @@ def combine(out: Path, ids: list[str]) -> pa.Table:
     """Every stored variant of this sweep in one table, written atomically to results.parquet."""
     tables = [pq.read_table(variant_file(out, i)) for i in ids if variant_file(out, i).exists()]
     table = pa.concat_tables(tables, promote_options="default") if tables else pa.table({})
-    temporary = out / ".results.parquet.tmp"
-    pq.write_table(table, temporary)
-    os.replace(temporary, out / "results.parquet")
+    write_bytes_atomically(out / "results.parquet", parquet_bytes(table))
     return table
