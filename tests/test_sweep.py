@@ -32,6 +32,16 @@ def test_variants_and_refusals(tmp_path):
     variants = sweep.variants()
     assert len(variants) == 6 and len({v.id for v in variants}) == 6
     assert variants[0].model_data["drives"]["screws"]["lead_m"] == [0.005, 0.005, 0.005]
+    # the id covers every input of a result: the same sweep gives the same ids, another task file others
+    assert [v.id for v in load_sweep(LEADS).variants()] == [v.id for v in variants]
+    tasks = tmp_path / "tasks.toml"
+    shipped = (ROOT / "src/servosizer/data/reference-task.toml").read_text()
+    tasks.write_text(shipped)
+    moved = tmp_path / "sweep.toml"
+    moved.write_text(LEADS.read_text().replace("[sweep]\n", '[sweep]\ntasks = "tasks.toml"\n', 1))
+    assert [v.id for v in load_sweep(moved).variants()] == [v.id for v in variants]
+    tasks.write_text(shipped.replace("rate_hz = 1000", "rate_hz = 500"))
+    assert not {v.id for v in load_sweep(moved).variants()} & {v.id for v in variants}
     bad = tmp_path / "bad.toml"
     bad.write_text('[sweep]\nname = "x"\n[[parameter]]\npath = "drives.screws.pitch"\nvalues = [1]\n')
     with pytest.raises(SweepError, match=r"parameter\[0\].*'drives.screws.pitch' names no field"):

@@ -16,7 +16,9 @@ A sweep file (TOML)::
     path = "points.A_column_m"
     values = [[0.35, 0.23, 0.30], [0.40, 0.23, 0.30]]
 
-Every combination of the values is a variant, named by a hash of its assignments.
+Every combination of the values is a variant, named by a hash of everything its result depends
+on: its model (the base model with the assignments applied), the task file and the catalog. A
+rerun into the same directory therefore reuses a stored result only when none of them changed.
 """
 
 from __future__ import annotations
@@ -95,9 +97,24 @@ class Sweep:
             return tomllib.loads(resources.files("servosizer.data").joinpath("reference.toml").read_text())
         return read_toml(path, SweepError, "model file")
 
+    def input_texts(self) -> dict[str, str]:
+        """The task file's and the catalog's text (the shipped ones when the sweep names none)."""
+        shipped = resources.files("servosizer.data")
+        texts = {}
+        for key, path, default in (
+            ("tasks", self.tasks_path, "reference-task.toml"),
+            ("catalog", self.catalog_path, "motors.toml"),
+        ):
+            try:
+                texts[key] = path.read_text() if path is not None else shipped.joinpath(default).read_text()
+            except OSError as error:
+                raise SweepError(f"{self.source}: cannot read the {key} file {path}: {error.strerror}") from None
+        return texts
+
     def variants(self) -> list[Variant]:
         """Every combination of the parameters' values, applied to the base model."""
         base = self.base_model()
+        inputs = self.input_texts()
         for k, parameter in enumerate(self.spec.parameter):
             _check_path(base, parameter.path, f"{self.source}: parameter[{k}]")
         out = []
@@ -107,7 +124,7 @@ class Sweep:
             data = copy.deepcopy(base)
             for path, value in assignments.items():
                 _assign(data, path, value)
-            text = json.dumps(assignments, sort_keys=True, separators=(",", ":"))
+            text = json.dumps({"model": data, **inputs}, sort_keys=True, separators=(",", ":"))
             out.append(Variant(hashlib.sha256(text.encode()).hexdigest()[:16], assignments, data))
         return out
 
