@@ -253,6 +253,30 @@ def test_full_jacobian_kernel_equals_the_block_kernels(machine: Machine) -> None
             assert np.abs(part[block] - full[block]).max() <= 1e-12 * scale, block
 
 
+def test_one_batch_per_drive_equals_separate_calls(machine: Machine) -> None:
+    """dynamics_per_drive: each drive's result is that of its own call, repeated drives evaluated once."""
+    q = random_states(machine, 200, seed=29)
+    rng = np.random.default_rng(29)
+    qd, qdd = rng.uniform(-1, 1, q.shape), rng.uniform(-4, 4, q.shape)
+    options = DynamicsOptions(payload_kg=rng.uniform(0, 10, q.shape[0]), friction=Friction.sign_rule())
+    base = DriveParameters.from_model(machine.model)
+    drives = [
+        base,
+        base.with_(lead_m=(0.01, 0.02, 0.005), rotor_inertia_kg_m2=(1e-4, 2e-4, 0.0, 1e-5, 0.0, 3e-5)),
+        base,
+        base.with_(friction_torque_nm=(0.5, 0.0, 0.1, 0.2, 0.0, 0.05)),
+    ]
+    for name in ("inverse_dynamics", "motor_torques_jacobian_rates"):
+        batch = machine.dynamics_per_drive(name, q, qd, qdd, options, drives)
+        assert len(batch) == len(drives) and batch[0].array is batch[2].array
+        for drive, result in zip(drives, batch, strict=True):
+            expected = machine._dynamics(name, q, qd, qdd, options.with_(drive=drive), True, True, None).array
+            assert np.abs(result.array - expected).max() <= 1e-12 * np.abs(expected).max(), name
+    assert not np.allclose(batch[0].array, batch[1].array)  # the drives do change the result
+    with pytest.raises(ValueError, match="direct_kinematics"):
+        machine.dynamics_per_drive("direct_kinematics", q, qd, qdd, options, drives)
+
+
 def test_paper_form_differs_by_exactly_the_dropped_terms(machine: Machine) -> None:
     """exact - paper = J axis . omega_dot_carrier (every drive) + k m_rod (a_rod - g) . axis (screws)."""
     cases = reference_cases()

@@ -259,6 +259,8 @@ def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_sum
 def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path):
     context, page, errors = _open(browser, server)
     _edit(page, "task.0.move.0.acceleration_m_s2", "3.0")
+    # automatic selection: the current drive trains were re-checked (drawn) before the re-selection answered
+    assert page.evaluate("document.body.dataset.rechecks") == "1"
     edited = tmp_path / "edited.toml"
     edited.write_text(TASK_TOML.replace("acceleration_m_s2 = 4.0", "acceleration_m_s2 = 3.0", 1))
     out = tmp_path / "report"
@@ -321,11 +323,11 @@ def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, serv
     page.locator("#time-slider").dispatch_event("input")
     t = page.evaluate(f"window.workbench.last.frames[0].t_s[{frames // 3}]")
     assert f"t = {t:.3f} s" in page.locator("#time-label").inner_text()
-    marker = page.evaluate("(() => { const d = document.getElementById('plot-M2').data; return d[d.length - 1]; })()")
+    marker = page.evaluate("document.getElementById('plot-M2').layout.shapes[0]")
     curve = page.evaluate("window.workbench.last.plot.axes[1].curves[0]")
     times = page.evaluate("window.workbench.last.plot.tasks[0].t_s")
     nearest = int(np.argmin(np.abs(np.array(times) - t)))
-    assert marker["x"] == [curve["speed_rad_s"][nearest]] and marker["y"] == [curve["torque_nm"][nearest]]
+    assert (marker["xanchor"], marker["yanchor"]) == (curve["speed_rad_s"][nearest], curve["torque_nm"][nearest])
     tool = page.evaluate("document.getElementById('motion').data[13]")  # the tool, at that instant
     expected = page.evaluate(f"window.workbench.last.frames[0].bodies.tool[{frames // 3}]")
     assert tool["x"] == [p[0] for p in expected]
@@ -346,22 +348,29 @@ def test_pinning_the_choice_keeps_every_figure(browser, server):
     context.close()
 
 
-def _median_edit_ms(page, edits: int = 20) -> float:
-    page.evaluate("window.workbench.latencies = []")
+def _median_edit_ms(page, edits: int = 20) -> tuple[float, float | None]:
+    """The medians of ``edits`` edits: to the redrawn diagrams and checks, and to the automatic selection's answer."""
+    page.evaluate("window.workbench.latencies = []; window.workbench.selectionLatencies = []")
     for k in range(edits):
         _edit(page, "task.1.move.0.acceleration_m_s2", f"{3.0 + 0.05 * k:.2f}")
-    return statistics.median(page.evaluate("window.workbench.latencies"))
+    selection = page.evaluate("window.workbench.selectionLatencies")
+    redrawn = statistics.median(page.evaluate("window.workbench.latencies"))
+    return redrawn, statistics.median(selection) if selection else None
 
 
 @pytest.mark.skipif(not os.environ.get("SERVOSIZER_WORKBENCH_LATENCY"), reason="a benchmark, not a test")
 def test_latency_of_an_edit(browser, server):
-    """SERVOSIZER_WORKBENCH_LATENCY=1: the median of 20 edits, from the change to the redrawn page; with
-    the drive trains chosen automatically, and pinned."""
+    """SERVOSIZER_WORKBENCH_LATENCY=1: the medians of 20 edits, from the change to the redrawn page; with
+    the drive trains chosen automatically (the re-check of the current ones, then the re-selection), and pinned."""
     context, page, _ = _open(browser, server)
-    automatic = _median_edit_ms(page)
+    recheck, selection = _median_edit_ms(page)
     count = int(page.evaluate("document.body.dataset.updates"))
     page.locator("#pin-all").click()
     page.wait_for_function(f"Number(document.body.dataset.updates) > {count}", timeout=60_000)
-    pinned = _median_edit_ms(page)
-    print(f"\nworkbench edit latency, median of 20: automatic selection {automatic:.0f} ms, pinned {pinned:.0f} ms")
+    pinned, none = _median_edit_ms(page)
+    assert none is None  # every axis pinned: one step
+    print(
+        f"\nworkbench edit latency, median of 20: automatic selection: diagrams and checks redrawn {recheck:.0f} ms, "
+        f"re-selection answered {selection:.0f} ms; every axis pinned: {pinned:.0f} ms"
+    )
     context.close()

@@ -11,6 +11,7 @@ that names the first bad sample.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +27,7 @@ from ..model.names import (
     rate_names,
 )
 from . import checks
+from .drives import DriveParameters
 from .forward import ForwardDynamics
 from .library import CompiledFunction, ModelLibrary, load_library
 from .options import DynamicsOptions
@@ -36,6 +38,43 @@ JACOBIAN_BLOCKS = ("q", "qd", "qdd", "drive")
 _JACOBIAN_WIDTH = {"q": len(Q_NAMES), "qd": len(Q_NAMES), "qdd": len(Q_NAMES), "drive": len(DRIVE_PARAMETER_NAMES)}
 #: The compiled inverse dynamics of each form.
 DYNAMICS_FUNCTIONS = {"exact": "inverse_dynamics", "paper": "inverse_dynamics_paper"}
+#: The compiled functions of (q, qd, qdd, drive, friction).
+DYNAMICS_KERNELS = (
+    *DYNAMICS_FUNCTIONS.values(),
+    "motor_torques",
+    "motor_torques_jacobian",
+    "motor_torques_jacobian_rates",
+    "motor_torques_jacobian_drive",
+)
+
+
+def _jacobian_kernels(blocks: tuple[str, ...]) -> list[tuple[str, tuple[str, ...]]]:
+    """The cheapest compiled kernels that hold the Jacobian ``blocks``, with the blocks each holds."""
+    unknown = set(blocks) - set(JACOBIAN_BLOCKS)
+    if unknown:
+        raise ValueError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
+    if "q" in blocks:
+        return [("motor_torques_jacobian", JACOBIAN_BLOCKS)]
+    return [
+        (name, kernel_blocks)
+        for name, kernel_blocks in (
+            ("motor_torques_jacobian_rates", ("qd", "qdd")),
+            ("motor_torques_jacobian_drive", ("drive",)),
+        )
+        if set(kernel_blocks) & set(blocks)
+    ]
+
+
+def _jacobian_blocks(array: np.ndarray, kernel_blocks: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """A Jacobian kernel's (N, 6 + 6 w) output as the torques (N, 6) and each block (N, 6, width)."""
+    out = {"torque": array[:, :6]}
+    width = sum(_JACOBIAN_WIDTH[b] for b in kernel_blocks)
+    jac = array[:, 6:].reshape(-1, 6, width)
+    start = 0
+    for b in kernel_blocks:
+        out[b] = jac[:, :, start : start + _JACOBIAN_WIDTH[b]]
+        start += _JACOBIAN_WIDTH[b]
+    return out
 
 
 def _as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
@@ -285,31 +324,42 @@ class Machine(ForwardDynamics):
         the full Jacobian's when "q" is asked for, else the rates' ("qd", "qdd") and/or the
         drive parameters' kernel.
         """
-        unknown = set(blocks) - set(JACOBIAN_BLOCKS)
-        if unknown:
-            raise ValueError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
-        if "q" in blocks:
-            kernels = [("motor_torques_jacobian", JACOBIAN_BLOCKS)]
-        else:
-            kernels = [
-                (name, kernel_blocks)
-                for name, kernel_blocks in (
-                    ("motor_torques_jacobian_rates", ("qd", "qdd")),
-                    ("motor_torques_jacobian_drive", ("drive",)),
-                )
-                if set(kernel_blocks) & set(blocks)
-            ]
         out: dict[str, np.ndarray] = {}
-        for name, kernel_blocks in kernels:
+        for name, kernel_blocks in _jacobian_kernels(blocks):
             result = self._dynamics(name, q, qd, qdd, options, check, check_ranges, threads).array
-            out["torque"] = result[:, :6]
-            width = sum(_JACOBIAN_WIDTH[b] for b in kernel_blocks)
-            jac = result[:, 6:].reshape(-1, 6, width)
-            start = 0
-            for b in kernel_blocks:
-                out[b] = jac[:, :, start : start + _JACOBIAN_WIDTH[b]]
-                start += _JACOBIAN_WIDTH[b]
+            out |= _jacobian_blocks(result, kernel_blocks)
         return out
+
+    def dynamics_per_drive(
+        self,
+        function_name: str,
+        q: np.ndarray,
+        qd: np.ndarray,
+        qdd: np.ndarray,
+        options: DynamicsOptions,
+        drives: Sequence[DriveParameters],
+    ) -> list[Result]:
+        """A compiled dynamics function of the same samples for each of ``drives``, in one call.
+
+        For many variants of a design (the sizing's transmissions): the variants run as one batch
+        (on every core once it is large) and identical drives are evaluated once. The samples are
+        not checked: the caller has checked them. Each result is a view into the batch's output.
+        """
+        if function_name not in DYNAMICS_KERNELS:
+            raise ValueError(f"dynamics_per_drive runs one of {DYNAMICS_KERNELS}, not {function_name!r}")
+        q, qd, qdd = self._checked_state(q, qd, qdd, False, None, False)
+        n = q.shape[0]
+        distinct: dict[DriveParameters, int] = {}
+        for drive in drives:
+            distinct.setdefault(drive, len(distinct))
+        blocks = [options.with_(drive=drive).input_blocks(self.model, n) for drive in distinct]
+        stacked = [np.tile(x, (len(blocks), 1)) for x in (q, qd, qdd)]
+        drive_block = np.vstack([drive_rows for drive_rows, _ in blocks])
+        friction_block = np.vstack([friction_rows for _, friction_rows in blocks])
+        function = self.library[function_name]
+        array = function(*stacked, drive_block, friction_block)
+        results = [Result(array[k * n : (k + 1) * n], function.info.outputs) for k in range(len(blocks))]
+        return [results[distinct[drive]] for drive in drives]
 
     def _dynamics(
         self,

@@ -13,6 +13,7 @@ from typing import Literal
 
 import numpy as np
 
+from ..model.names import Q_NAMES
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
 from .demand import axis_demand
@@ -101,69 +102,88 @@ def response_key(transmission: Transmission) -> tuple:
     return (transmission.axis, transmission.lead_m, transmission.reduction_column, transmission.friction_torque_nm)
 
 
-def axis_response(
+def axis_responses(
     machine: Machine,
     task: TaskMotion,
     drive: DriveParameters,
-    transmission: Transmission,
+    requests: list[tuple[Transmission, float | None]],
     friction: Friction,
-    rotor_inertia_kg_m2: float | None = None,
-) -> AxisResponse:
-    """The response of ``transmission``'s axis over ``task``, the other axes as in ``drive``.
+) -> list[AxisResponse]:
+    """The response of each (transmission, rotor) over ``task``, the other axes as in ``drive``.
 
-    It depends on ``transmission`` only through :func:`response_key`: another transmission with the
-    same key takes it with ``dataclasses.replace(response, transmission=...)``. With
-    ``rotor_inertia_kg_m2`` (one motor only, e.g. a pinned one) the figures are evaluated at that
-    rotor directly, and the slopes are zero: the response then holds for that motor alone.
+    A response depends on its transmission only through :func:`response_key`: another
+    transmission with the same key takes it with ``dataclasses.replace(response, transmission=...)``.
+    With a rotor inertia (one motor only, e.g. a pinned one) the figures are evaluated at that
+    rotor directly and the slopes are zero: the response then holds for that motor alone; with
+    None, at J_a = 0 and J_a = 1e-4 kg·m², whose difference is the slope. Every request's
+    evaluations run in one batch per compiled function, and a run of identical samples (a dwell)
+    is evaluated once.
     """
-    axis = transmission.axis
-    base = transmission.apply(drive, 0.0)
-    options = DynamicsOptions(drive=base, payload_kg=task.payload_kg, friction=friction)
-
-    def evaluate(trial: DriveParameters, jacobian: bool, torques: bool):
-        trial_options = options.with_(drive=trial)
-        result = load = None
-        if torques:
-            result = machine.inverse_dynamics(task.q, task.qd, task.qdd, trial_options, check=False, check_ranges=False)
-        if jacobian:
-            jac = machine.motor_torque_jacobians(
-                task.q, task.qd, task.qdd, trial_options, blocks=("qdd",), check=False, check_ranges=False
-            )["qdd"]
-            load = jac[:, axis, :] @ trial.actuator_from_motor()[:, axis]
-        return result, load
-
-    def figures(result: Result, trial: DriveParameters) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        force = result[f"Q{axis + 1}"] if axis < 3 else None
-        return result[f"M{axis + 1}"], through_torque_nm(result, trial, axis), force
-
-    if rotor_inertia_kg_m2 is not None:
-        actual = transmission.apply(drive, rotor_inertia_kg_m2)
-        result, _ = evaluate(actual, jacobian=False, torques=True)
-        _, load = evaluate(base, jacobian=True, torques=False)  # the rotor left out, as always
-        (m, t, f), zero_slope = figures(result, actual), np.zeros(task.t.size)
-        # _at() adds the shaft inertia times a zero slope: the values stand for this rotor exactly
-        pairs = {
-            "torque_nm": (m, zero_slope),
-            "through_nm": (t, zero_slope),
-            "load_inertia": (load, zero_slope),
-            "axial_force_n": None if f is None else (f, zero_slope),
-        }
-    else:
-        zero = transmission.apply(drive, -transmission.inertia_kg_m2)
-        probe = transmission.apply(drive, _PROBE_KG_M2 - transmission.inertia_kg_m2)
-        result, l0 = evaluate(zero, jacobian=True, torques=True)
-        probe_result, l1 = evaluate(probe, jacobian=True, torques=True)
-        (m0, t0, f0), (m1, t1, f1) = figures(result, zero), figures(probe_result, probe)
-        slope = 1.0 / _PROBE_KG_M2
-        pairs = {
-            "torque_nm": (m0, (m1 - m0) * slope),
-            "through_nm": (t0, (t1 - t0) * slope),
-            "load_inertia": (l0, (l1 - l0) * slope),
-            "axial_force_n": None if f0 is None else (f0, (f1 - f0) * slope),
-        }
+    torque_drives: list[DriveParameters] = []  # per request: one (rotor given) or two (J_a = 0, probe)
+    load_drives: list[DriveParameters] = []  # the rotor left out, as always
+    for transmission, rotor in requests:
+        if rotor is not None:
+            torque_drives.append(transmission.apply(drive, rotor))
+            load_drives.append(transmission.apply(drive, 0.0))
+        else:
+            zero = transmission.apply(drive, -transmission.inertia_kg_m2)
+            torque_drives += [zero, transmission.apply(drive, _PROBE_KG_M2 - transmission.inertia_kg_m2)]
+            load_drives += torque_drives[-2:]
+    rows, spread = _distinct_samples(task)
+    options = DynamicsOptions(payload_kg=task.payload_kg[rows], friction=friction)
+    state = (task.q[rows], task.qd[rows], task.qdd[rows])
+    results = iter(machine.dynamics_per_drive("inverse_dynamics", *state, options, torque_drives))
+    loads = iter(machine.dynamics_per_drive("motor_torques_jacobian_rates", *state, options, load_drives))
     ends = [0, -1]
     rest = np.zeros((2, 6))
-    held = machine.inverse_dynamics(
-        task.q[ends], rest, rest, options.with_(payload_kg=task.payload_kg[ends]), check=False, check_ranges=False
+    helds = machine.dynamics_per_drive(
+        "inverse_dynamics",
+        task.q[ends],
+        rest,
+        rest,
+        options.with_(payload_kg=task.payload_kg[ends]),
+        [transmission.apply(drive, 0.0) for transmission, _ in requests],
     )
-    return AxisResponse(task=task, axis=axis, transmission=transmission, result=result, held=held, **pairs)
+    out = []
+    for (transmission, rotor), held in zip(requests, helds, strict=True):
+        axis, n = transmission.axis, str(transmission.axis + 1)
+        lever = transmission.apply(drive, 0.0)  # leads and reduction: those of every trial of this request
+        direction = lever.actuator_from_motor()[:, axis]
+
+        def figures(axis: int = axis, n: str = n, lever: DriveParameters = lever, direction: np.ndarray = direction):
+            result, jacobian = next(results), next(loads)
+            load = sum(direction[j] * jacobian[f"dM{n}_dqdd_{name}"] for j, name in enumerate(Q_NAMES))
+            force = result[f"Q{n}"] if axis < 3 else None
+            return result, (result[f"M{n}"], through_torque_nm(result, lever, axis), load, force)
+
+        if rotor is not None:
+            result, (m, t, load, f) = figures()
+            zero_slope = np.zeros(rows.size)
+            # _at() adds the shaft inertia times a zero slope: the values stand for this rotor exactly
+            pairs = {"torque_nm": (m, zero_slope), "through_nm": (t, zero_slope), "load_inertia": (load, zero_slope)}
+            pairs["axial_force_n"] = None if f is None else (f, zero_slope)
+        else:
+            result, (m0, t0, l0, f0) = figures()
+            _, (m1, t1, l1, f1) = figures()
+            slope = 1.0 / _PROBE_KG_M2
+            pairs = {
+                "torque_nm": (m0, (m1 - m0) * slope),
+                "through_nm": (t0, (t1 - t0) * slope),
+                "load_inertia": (l0, (l1 - l0) * slope),
+                "axial_force_n": None if f0 is None else (f0, (f1 - f0) * slope),
+            }
+        spread_pairs = {
+            name: None if pair is None else (pair[0][spread], pair[1][spread]) for name, pair in pairs.items()
+        }
+        columns = (f"M{n}", f"band{n}", f"w{n}", f"wd{n}")
+        own = Result(np.stack([result[c][spread] for c in columns]).T, columns)
+        out.append(AxisResponse(task=task, axis=axis, transmission=transmission, result=own, held=held, **spread_pairs))
+    return out
+
+
+def _distinct_samples(task: TaskMotion) -> tuple[np.ndarray, np.ndarray]:
+    """The samples that differ from their predecessor (a dwell repeats one), and each sample's index among them."""
+    inputs = np.column_stack([task.q, task.qd, task.qdd, task.payload_kg])
+    fresh = np.ones(inputs.shape[0], dtype=bool)
+    fresh[1:] = np.any(inputs[1:] != inputs[:-1], axis=1)
+    return np.flatnonzero(fresh), np.cumsum(fresh) - 1

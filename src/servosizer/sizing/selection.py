@@ -35,7 +35,7 @@ from .motor_checks import (
     returned_power_w,
 )
 from .parts import Amplifier, Gearhead, Motor, Resistor, Screw
-from .response import AxisResponse, Losses, axis_response, response_key
+from .response import AxisResponse, Losses, axis_responses, response_key
 from .transmission import Transmission, model_transmission, transmission_options
 
 #: What each loss model means (said in the report).
@@ -175,19 +175,32 @@ class _Evaluator:
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
         """Every task's response with ``transmission``: computed once per lead or ratio and friction
-        (and evaluated at the rotor itself where the axis's motor is pinned: half the work)."""
-        pin = self.pinned.get(transmission.axis, Pin())
-        rotor = self.catalog[pin.motor].rotor_inertia_kg_m2 if pin.motor is not None else None
-        key = (*response_key(transmission), rotor)
-        if key not in self._responses:
-            self._responses[key] = [
-                axis_response(self.machine, task, self.drive, transmission, self.options.friction, rotor)
-                for task in self.tasks
-            ]
-        cached = self._responses[key]
+        (and evaluated at the rotor itself where the axis's motor is pinned: half the work). The
+        first call computes those of every transmission the axes may take, in one batch per task."""
+        if not self._responses:
+            self._compute_responses()
+        cached = self._responses[self._response_key(transmission)]
         if cached[0].transmission == transmission:
             return cached
         return [replace(response, transmission=transmission) for response in cached]
+
+    def _response_key(self, transmission: Transmission) -> tuple:
+        pin = self.pinned.get(transmission.axis, Pin())
+        rotor = self.catalog[pin.motor].rotor_inertia_kg_m2 if pin.motor is not None else None
+        return (*response_key(transmission), rotor)
+
+    def _compute_responses(self) -> None:
+        wanted: dict[tuple, tuple[Transmission, float | None]] = {}
+        for axis in range(6):
+            for _, transmission in self.combinations(axis):
+                key = self._response_key(transmission)
+                wanted.setdefault(key, (transmission, key[-1]))
+        requests = list(wanted.values())
+        per_task = [
+            axis_responses(self.machine, task, self.drive, requests, self.options.friction) for task in self.tasks
+        ]
+        for k, key in enumerate(wanted):
+            self._responses[key] = [responses[k] for responses in per_task]
 
     def demands(self, motor: Motor, transmission: Transmission) -> list[AxisDemand]:
         """Every task's demand on ``motor`` with ``transmission`` (the last pair's kept: a candidate asks twice)."""

@@ -14,8 +14,8 @@ const Figures = (() => {
   }
 
   // One axis's torque-speed diagram: the chosen motor's envelopes, each task's operating curve with
-  // time stamps as in the paper's Fig. 2 and its moves' starts marked; the last trace is the marker
-  // of one instant (moved by instant()).
+  // time stamps as in the paper's Fig. 2 and its moves' starts marked. The 3D view's instant is a
+  // circle drawn as a layout shape by instant() (a shape moves without redrawing the traces).
   function torqueSpeed(div, axis, tasks) {
     const traces = [];
     let reach = 0;
@@ -52,7 +52,6 @@ const Figures = (() => {
       traces.push({ x: marks.x, y: marks.y, text: marks.text, mode: "markers+text", textposition: "top right", showlegend: false, hoverinfo: "skip",
         marker: { color: colour, size: 5 }, textfont: { size: 9, color: colour } });
     });
-    traces.push({ x: [0], y: [0], mode: "markers", name: "the 3D view's instant", marker: { color: "#000", size: 11, symbol: "circle-open", line: { width: 2 } }, hoverinfo: "skip" });
     const layout = {
       title: { text: `${axis.axis}: ${axis.motor || "no passing drive train"} (numbers: time from the start, s; zoom out for the peak envelope)`, font: { size: 12 } },
       margin: { l: 55, r: 10, t: 35, b: 45 },
@@ -69,8 +68,10 @@ const Figures = (() => {
     const times = tasks[k].t_s;
     let best = 0;
     times.forEach((value, m) => { if (Math.abs(value - t) < Math.abs(times[best] - t)) best = m; });
-    const element = typeof div === "string" ? document.getElementById(div) : div;
-    Plotly.restyle(element, { x: [[axis.curves[k].speed_rad_s[best]]], y: [[axis.curves[k].torque_nm[best]]] }, [element.data.length - 1]);
+    const x = axis.curves[k].speed_rad_s[best];
+    const y = axis.curves[k].torque_nm[best];
+    return Plotly.relayout(div, { shapes: [{ type: "circle", xref: "x", yref: "y", xsizemode: "pixel", ysizemode: "pixel",
+      xanchor: x, yanchor: y, x0: -7, x1: 7, y0: -7, y1: 7, line: { color: "#000", width: 2 } }] });
   }
 
   // The manipulator at frame 0 of one task (every body from the compiled body poses) and the TCP path.

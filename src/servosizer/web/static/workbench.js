@@ -3,7 +3,7 @@
 // /api/workbench and draws the numbers that come back (no pictures from the server).
 "use strict";
 
-const state = { task: null, defaults: null, pending: null, running: false, updates: 0, latencies: [] };
+const state = { task: null, defaults: null, pending: null, running: false, updates: 0, latencies: [], selectionLatencies: [] };
 const NUMBER_FIELDS = /(_m_s2|_m_s3|_m_s|_deg_s2|_deg_s3|_deg_s|_s|_kg|_hz|_h)$/;
 const ARRAY_FIELDS = /^(to_m|to_deg|joints_deg|tcp_m)$/;
 
@@ -125,7 +125,6 @@ function showError(message) {
   if (!placed) document.getElementById("request-error").textContent = message;
 }
 
-// -- the request ----------------------------------------------------------------------------------
 // -- pinned parts --------------------------------------------------------------------------------
 function renderPins() {
   const root = document.getElementById("pin-fields");
@@ -171,54 +170,108 @@ function options() {
   };
 }
 
+// -- the request ----------------------------------------------------------------------------------
 function schedule() {
   state.pending = { task: structuredClone(state.task), options: options(), pinned: pins() };
   if (!state.running) run();
 }
 
+// The drive trains of the last answer, pinned, under the axes the user pinned: the request that
+// re-checks them on an edit. None when every axis is pinned whole already, or nothing was chosen.
+function recheckPins(body) {
+  if (!state.last || !state.last.summary.complete) return null;
+  const pinned = {};
+  let automatic = false;
+  for (const [axis, record] of Object.entries(state.last.summary.axes)) {
+    const user = body.pinned[axis] || {};
+    if (!(user.motor && user.transmission)) automatic = true;
+    const train = record.drivetrain;
+    const part = train.screw || train.gearhead;
+    pinned[axis] = { motor: user.motor || train.motor.name, transmission: user.transmission || (part ? part.name : null) };
+  }
+  return automatic ? pinned : null;
+}
+
+async function post(body) {
+  try {
+    const response = await fetch("api/workbench", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+    return { ok: response.ok, status: response.status, data: await response.json() };
+  } catch (error) {
+    setStatus(`no answer from the server: ${error}`, "error");
+    return null;
+  }
+}
+
+function refused(answer) {
+  clearErrors();
+  showError(answer.data.error || String(answer.status));
+  setStatus("invalid input: see the message next to the field", "error");
+  document.body.dataset.state = "error";
+}
+
+// An edit is answered in two steps when some axis is chosen automatically: first the current drive
+// trains re-checked with the edited input (every diagram and check redrawn, exact for those parts),
+// then the automatic selection, which may change them. With every axis pinned, the first step is all.
 async function run() {
   state.running = true;
   while (state.pending) {
     const body = state.pending;
     state.pending = null;
     const started = performance.now();
-    setStatus("sizing…", "busy");
-    let response, data;
-    try {
-      response = await fetch("api/workbench", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
-      data = await response.json();
-    } catch (error) {
-      setStatus(`no answer from the server: ${error}`, "error");
-      continue;
-    }
-    clearErrors();
-    if (!response.ok) {
-      showError(data.error || String(response.status));
-      setStatus("invalid input: see the message next to the field", "error");
-      document.body.dataset.state = "error";
+    const pinned = recheckPins(body);
+    if (pinned) {
+      setStatus("re-checking the current drive trains…", "busy");
+      const first = await post({ ...body, pinned });
+      if (!first) continue;
+      if (!first.ok) {
+        refused(first);
+        finish();
+        continue;
+      }
+      clearErrors();
+      draw(first.data);
+      state.latencies.push(performance.now() - started);
+      document.body.dataset.state = "reselecting";
+      setStatus("the current drive trains re-checked; re-selecting the drive trains…", "busy");
+      document.body.dataset.rechecks = String(Number(document.body.dataset.rechecks || 0) + 1);
+      if (state.pending) continue; // a newer edit comes first
     } else {
-      draw(data);
+      setStatus("sizing…", "busy");
+    }
+    const answer = await post(body);
+    if (!answer) continue;
+    if (!answer.ok) {
+      refused(answer);
+    } else {
+      clearErrors();
+      draw(answer.data, { motion: !pinned });
       const elapsed = performance.now() - started;
-      state.latencies.push(elapsed);
+      (pinned ? state.selectionLatencies : state.latencies).push(elapsed);
       document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
-      setStatus(data.summary.complete ? "every axis has a drive train" : "some axis has no passing drive train", data.summary.complete ? "" : "error");
+      const complete = answer.data.summary.complete;
+      setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
       document.body.dataset.state = "ready";
     }
-    state.updates += 1;
-    document.body.dataset.updates = String(state.updates);
+    finish();
   }
   state.running = false;
 }
 
+function finish() {
+  state.updates += 1;
+  document.body.dataset.updates = String(state.updates);
+}
+
 // -- drawing --------------------------------------------------------------------------------------
-function draw(data) {
+// ``motion``: false when the 3D view already shows this task (the re-check's answer drew it).
+function draw(data, { motion = true } = {}) {
   window.lastSummary = data.summary;
   state.last = data;
   drawSelection(data.summary);
   drawPlots(data.plot);
   drawChecks(data.plot, data.summary);
   // the 3D view follows once the diagrams and the checks are on screen
-  setTimeout(() => { if (state.last === data) drawMotion(data.frames); }, 0);
+  setTimeout(() => { if (state.last === data) (motion ? drawMotion(data.frames) : showFrame()); }, 0);
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
