@@ -1,4 +1,5 @@
-"""Compiles the committed generated C of the shipped reference model at install.
+"""Compiles the committed generated C at install: the shipped reference model's baked code, and the
+parametric code (the model's numbers as inputs) that serves any geometry of the architecture.
 
 The library is built as an extension-module file so that it lands inside the package; the
 runtime loads it with ctypes (it has no Python entry point). It is built by the same pipeline
@@ -15,8 +16,15 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).parent
 COMPILE = runpy.run_path(str(HERE / "codegen" / "compile.py"))
-GENERATED = Path("generated") / "reference"
-SOURCES = json.loads((HERE / GENERATED / "manifest.json").read_text())["sources"]
+LIBRARIES = {
+    "servosizer._reference_lib": Path("generated") / "reference",
+    "servosizer._parametric_lib": Path("generated") / "parametric",
+}
+
+
+def extension(name: str, generated: Path) -> Extension:
+    sources = json.loads((HERE / generated / "manifest.json").read_text())["sources"]
+    return Extension(name, sources=[str(generated / source) for source in sources])
 
 
 class BuildSharedLibrary(build_ext):
@@ -28,6 +36,6 @@ class BuildSharedLibrary(build_ext):
 
 
 setup(
-    ext_modules=[Extension("servosizer._reference_lib", sources=[str(GENERATED / name) for name in SOURCES])],
+    ext_modules=[extension(name, generated) for name, generated in LIBRARIES.items()],
     cmdclass={"build_ext": BuildSharedLibrary},
 )

@@ -17,7 +17,7 @@ from servosizer.model import Model
 
 from .compile import compile_shared_library
 from .emit_c import Signature, batch_source, casadi_source, count_operations, manifest_source, sincos_source
-from .functions import FunctionSpec, dynamics_functions, kinematics_functions
+from .functions import FunctionSpec, dynamics_functions, kinematics_functions, parametric_functions
 from .to_casadi import chain_function
 
 GENERATOR = "servosizer_codegen"
@@ -54,19 +54,29 @@ class Generated:
     seconds_derive: float
 
 
-def header(model: Model) -> str:
+def header(model: Model, parametric: bool = False) -> str:
     v = installed_versions()
+    kind = (
+        " * Parametric: the points, mass properties and branch signs are inputs (any geometry of this\n"
+        " * architecture); the model below gave the derivation its structure, not its numbers.\n"
+        if parametric
+        else ""
+    )
     return (
         "/* DO NOT EDIT: generated code.\n"
         f" * Generator: {GENERATOR} (servosizer {servosizer.__version__}), "
         f"SymPy {v['sympy']}, CasADi {v['casadi']}.\n"
+        f"{kind}"
         f" * Model: {model.name}, hash sha256:{model.hash}\n"
-        " * Regenerate with: servosizer generate [--model FILE] [--out DIR]\n"
+        f" * Regenerate with: servosizer generate{' --parametric' if parametric else ''} [--model FILE] [--out DIR]\n"
         " */\n"
     )
 
 
-def function_specs(model: Model) -> list[FunctionSpec]:
+def function_specs(model: Model, parametric: bool = False) -> list[FunctionSpec]:
+    """Every compiled function of the baked code, or those of the parametric code."""
+    if parametric:
+        return parametric_functions(model)
     return kinematics_functions(model) + dynamics_functions(model)
 
 
@@ -79,14 +89,15 @@ def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
     ]
 
 
-def generate_sources(model: Model, functions: Collection[str] | None = None) -> Generated:
+def generate_sources(model: Model, functions: Collection[str] | None = None, parametric: bool = False) -> Generated:
     """Derive the model and return the generated files' text (nothing is written).
 
     ``functions`` names the compiled functions to emit (all by default): a sweep that needs a
-    few of them compiles in a fraction of the time.
+    few of them compiles in a fraction of the time. ``parametric``: the parametric code, whose
+    points, mass properties and branch signs are inputs.
     """
     start = time.perf_counter()
-    specs = function_specs(model)
+    specs = function_specs(model, parametric)
     if functions is not None:
         unknown = sorted(set(functions) - {spec.name for spec in specs})
         if unknown:
@@ -118,7 +129,9 @@ def generate_sources(model: Model, functions: Collection[str] | None = None) -> 
         "model_hash": model.hash,
         "functions": manifest_functions,
     }
-    text_header = header(model)
+    if parametric:
+        manifest["parametric"] = True
+    text_header = header(model, parametric)
     files: dict[str, str] = {}
     for function in compiled:
         files[f"batch_{function.name()}.c"] = batch_source(function, text_header)
@@ -182,13 +195,17 @@ def compile_library(out_dir: Path, compiler: str | None = None, jobs: int | None
 
 
 def generate(
-    model: Model, out_dir: Path, build: bool = True, functions: Collection[str] | None = None
+    model: Model,
+    out_dir: Path,
+    build: bool = True,
+    functions: Collection[str] | None = None,
+    parametric: bool = False,
 ) -> tuple[Generated, dict[str, float]]:
     """Write the generated files (only those that changed) and compile them."""
     check_code_directory(out_dir)
     timings: dict[str, float] = {}
     start = time.perf_counter()
-    generated = generate_sources(model, functions)
+    generated = generate_sources(model, functions, parametric)
     timings["derive_s"] = generated.seconds_derive
     timings["generate_s"] = time.perf_counter() - start
     for name in leftover_files(generated, out_dir):

@@ -22,7 +22,8 @@ def _by_name(symbols: Iterable[sp.Symbol]) -> list[sp.Symbol]:
 class Chain:
     """An ordered list of assignments with inputs, parameters and derivatives."""
 
-    def __init__(self) -> None:
+    def __init__(self, parametric: bool = False) -> None:
+        self.parametric = parametric  # the model's numbers become inputs of the code (see functions.py)
         self.assignments: list[tuple[sp.Symbol, sp.Expr]] = []
         self.inputs: list[sp.Symbol] = []
         self.parameters: dict[sp.Symbol, float] = {}
@@ -61,7 +62,13 @@ class Chain:
         return x, xd, xdd
 
     def parameter(self, name: str, value: float) -> sp.Symbol:
-        """A model number: a symbol in the derivation, a constant in the code."""
+        """A model number: a symbol in the derivation, a constant in the baked code, an input in the
+        parametric code. A name declared again (the three cylinders' inertia) is the same symbol."""
+        for symbol, known in self.parameters.items():
+            if symbol.name == name:
+                if known != float(value):
+                    raise ValueError(f"model number {name} declared twice with values {known} and {value}")
+                return symbol
         symbol = self._new_symbol(name)
         self.parameters[symbol] = float(value)
         return symbol

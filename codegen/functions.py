@@ -8,6 +8,7 @@ import sympy as sp
 
 from servosizer.model import Model
 from servosizer.model.names import BODY_NAMES, PASSIVE_NAMES, Q_NAMES, ROTATION_NAMES, XYZ
+from servosizer.model.parameters import BRANCH_PARAMETER_NAMES, MASS_PARAMETER_NAMES, POINT_PARAMETER_NAMES
 
 from .chain import Chain
 from .derivation.direct import derive_direct
@@ -59,9 +60,9 @@ def _rotation_row_major(R: sp.Matrix) -> list[sp.Expr]:
     return [R[i, j] for i in range(3) for j in range(3)]
 
 
-def kinematics_functions(model: Model) -> list[FunctionSpec]:
+def kinematics_functions(model: Model, parametric: bool = False) -> list[FunctionSpec]:
     """Direct and inverse kinematics and body motion, as compiled functions."""
-    dk = derive_direct(model)
+    dk = derive_direct(model, parametric)
     chain = dk.chain
     q_block = [("q", list(dk.q))]
     motion_blocks = [*q_block, ("qd", list(dk.qd)), ("qdd", list(dk.qdd))]
@@ -114,7 +115,7 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
         motion.add(f"{name}_rate", dk.rates[name])
         motion.add(f"{name}_acc", body_motion.accelerations[name])
 
-    ik = derive_inverse(model, with_motion=False)
+    ik = derive_inverse(model, with_motion=False, parametric=parametric)
     pose_block = [("pose", [s for s in ik.pose])]
     inverse = FunctionSpec(
         "inverse_kinematics",
@@ -127,7 +128,7 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
     for name, value in ik.diagnostics.items():
         inverse.add(name, value)
 
-    ikm = derive_inverse(model, with_motion=True)
+    ikm = derive_inverse(model, with_motion=True, parametric=parametric)
     inverse_motion = _motion_function(
         "inverse_kinematics_motion",
         "TCP pose, twist (v, omega) and its rate (a, omegad), world axes -> (q, qd, qdd)",
@@ -138,7 +139,7 @@ def kinematics_functions(model: Model) -> list[FunctionSpec]:
     for name, value in ikm.diagnostics.items():
         inverse_motion.add(name, value)
 
-    ja = derive_joint_to_actuator(model)
+    ja = derive_joint_to_actuator(model, parametric)
     joint = _motion_function(
         "joint_to_actuator_motion",
         "serial joint angles (theta1, beta, alpha, th4, th5, th6), rates, accelerations -> (q, qd, qdd)",
@@ -161,11 +162,11 @@ def _motion_function(
     return spec
 
 
-def dynamics_functions(model: Model) -> list[FunctionSpec]:
+def dynamics_functions(model: Model, parametric: bool = False) -> list[FunctionSpec]:
     """Inverse dynamics (exact and the paper's form), lean motor torques, and their Jacobian."""
     specs = []
     for form, name in (("exact", "inverse_dynamics"), ("paper", "inverse_dynamics_paper")):
-        dyn = derive_dynamics(model, form)
+        dyn = derive_dynamics(model, form, parametric)
         blocks = _dynamics_blocks(dyn)
         spec = FunctionSpec(
             name,
@@ -223,3 +224,52 @@ def _dynamics_blocks(dyn: Dynamics) -> list[tuple[str, list[sp.Symbol]]]:
         ("drive", list(dyn.drive)),
         ("friction", list(dyn.switches)),
     ]
+
+
+#: The parametric library's functions: those a geometry or mass variant's sizing calls (a sweep's),
+#: and the motor torques' Jacobian with respect to the points (the geometry optimisation's).
+PARAMETRIC_FUNCTIONS = (
+    "direct_kinematics",
+    "inverse_kinematics",
+    "inverse_kinematics_motion",
+    "joint_to_actuator_motion",
+    "inverse_dynamics",
+    "motor_torques",
+    "motor_torques_jacobian_rates",
+    "motor_torques_jacobian_points",
+)
+#: The model's numbers as input blocks of the parametric code, named as the runtime names them.
+MODEL_BLOCKS = (
+    ("points", POINT_PARAMETER_NAMES),
+    ("mass", MASS_PARAMETER_NAMES),
+    ("branches", BRANCH_PARAMETER_NAMES),
+)
+
+
+def parametric_functions(model: Model) -> list[FunctionSpec]:
+    """:data:`PARAMETRIC_FUNCTIONS` with the points, mass properties and branch signs as inputs.
+
+    The derivation is the baked one; the model's numbers are its symbols, here made input blocks
+    (``points``, ``mass``, ``branches``, every function the same three) instead of constants.
+    """
+    specs = {spec.name: spec for spec in kinematics_functions(model, True) + dynamics_functions(model, True)}
+    lean = specs["motor_torques"]
+    specs["motor_torques_jacobian_points"] = FunctionSpec(
+        "motor_torques_jacobian_points",
+        "motor torques and their Jacobian with respect to the points (N m per m)",
+        lean.chain,
+        list(lean.inputs),
+        list(lean.outputs),
+        jacobian=(6, ("points",)),
+    )
+    out = []
+    for name in PARAMETRIC_FUNCTIONS:
+        spec = specs[name]
+        blocks = [(block, [sp.Symbol(n, real=True) for n in names]) for block, names in MODEL_BLOCKS]
+        declared = {symbol.name for symbol in spec.chain.parameters}
+        missing = declared - {n for _, names in MODEL_BLOCKS for n in names}
+        if missing:
+            raise ValueError(f"{name}: model numbers {sorted(missing)} are in no input block of the parametric code")
+        spec.inputs = [*spec.inputs, *blocks]
+        out.append(spec)
+    return out

@@ -31,45 +31,53 @@ def specs():
     return {s.name: s for s in build.function_specs(load_model())}
 
 
-@pytest.fixture(scope="module")
-def fresh():
-    return build.generate_sources(load_model())
+@pytest.fixture(scope="module", params=[False, True], ids=["baked", "parametric"])
+def fresh(request):
+    """The generated files of the reference model: its baked code, and the parametric code."""
+    return request.param, build.generate_sources(load_model(), parametric=request.param)
 
 
 def test_generated_code_is_up_to_date(fresh) -> None:
     """Fails when generated/ is stale: the committed C must equal what the model generates now."""
-    stale = build.stale_files(fresh, GENERATED)
-    assert not stale, f"generated/reference is stale ({stale}): run 'servosizer generate'"
+    parametric, generated = fresh
+    directory = ROOT / "generated" / ("parametric" if parametric else "reference")
+    stale = build.stale_files(generated, directory)
+    flag = " --parametric" if parametric else ""
+    assert not stale, f"{directory.name} is stale ({stale}): run 'servosizer generate{flag}'"
 
 
 def test_generation_is_deterministic_across_processes(fresh) -> None:
     """Same model, same bytes: a process with another hash seed produces identical files."""
+    parametric, generated = fresh
     script = (
         "import hashlib, json; from servosizer_codegen.build import generate_sources; "
         "from servosizer.model import load_model; "
-        "g = generate_sources(load_model()); "
+        f"g = generate_sources(load_model(), parametric={parametric}); "
         "print(json.dumps({k: hashlib.sha256(v.encode()).hexdigest() for k, v in g.files.items()}))"
     )
     env = dict(os.environ, PYTHONHASHSEED="12345")
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, check=True)
     theirs = json.loads(out.stdout)
-    ours = {k: hashlib.sha256(v.encode()).hexdigest() for k, v in fresh.files.items()}
+    ours = {k: hashlib.sha256(v.encode()).hexdigest() for k, v in generated.files.items()}
     assert theirs == ours
 
 
 def test_headers_name_generator_model_hash_and_versions(fresh) -> None:
+    parametric, generated = fresh
     model = load_model()
-    sources = [name for name in fresh.files if name.endswith(".c")]
+    sources = [name for name in generated.files if name.endswith(".c")]
     assert len(sources) >= 3
     for name in sources:
-        head = fresh.files[name].splitlines()[:6]
+        head = generated.files[name].splitlines()[:8]
         assert head[0].startswith("/* DO NOT EDIT")
         assert any(f"sha256:{model.hash}" in line for line in head)
         assert any("servosizer_codegen" in line and "CasADi 3.8.2" in line and "SymPy 1.14.0" in line for line in head)
-    manifest = json.loads(fresh.files["manifest.json"])
+        assert any("Parametric" in line for line in head) == parametric
+    manifest = json.loads(generated.files["manifest.json"])
     assert manifest["model_hash"] == model.hash
     assert manifest["sources"] == sorted(sources)
     assert manifest["versions"] == build.PINNED
+    assert manifest.get("parametric", False) == parametric
 
 
 def test_batched_kernels_equal_casadi_scalar_code(machine: Machine) -> None:

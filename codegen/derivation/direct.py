@@ -24,7 +24,7 @@ from servosizer.model.names import BODY_NAMES, Q_NAMES
 from ..chain import Chain, rot_x, rot_y, rot_z
 from . import lever, outrigger, triangle, wrist
 from .body_tree import Body
-from .geometry import ArmParameters, arm_parameters, home_branches
+from .geometry import ArmParameters, arm_parameters, branch_signs
 
 
 @dataclass
@@ -44,10 +44,10 @@ class DirectKinematics:
     accelerations: dict[str, sp.Expr]
 
 
-def derive_direct(model: Model) -> DirectKinematics:
+def derive_direct(model: Model, parametric: bool = False) -> DirectKinematics:
     """Derive the direct kinematics, every body's frame, and the passive joints' rates and accelerations."""
-    chain = Chain()
-    branches = home_branches(model)
+    chain = Chain(parametric)
+    branches = branch_signs(chain, model)
     prm = arm_parameters(chain, model)
     q, qd, qdd = chain.motion_inputs(Q_NAMES, "qd", "qdd")
     s1, s2, s3 = q[0], q[1], q[2]

@@ -104,12 +104,12 @@ class Dynamics:
     motor_torques: list[sp.Expr]
 
 
-def derive_dynamics(model: Model, form: str = "exact") -> Dynamics:
+def derive_dynamics(model: Model, form: str = "exact", parametric: bool = False) -> Dynamics:
     """Motor torques and joint loads from (q, qd, qdd) and the runtime drive parameters."""
     if form not in ("exact", "paper"):
         raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
     exact = form == "exact"
-    dk = derive_direct(model)
+    dk = derive_direct(model, parametric)
     chain = dk.chain
     spec = model.spec
     drive = chain.inputs_vector(DRIVE_PARAMETER_NAMES)

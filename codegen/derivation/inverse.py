@@ -11,7 +11,7 @@ from servosizer.model import Model
 from servosizer.model.names import JOINT_NAMES
 
 from ..chain import Chain, rot_y, rot_z
-from .geometry import arm_parameters, home_branches, solve_cos_sin
+from .geometry import arm_parameters, branch_signs, solve_cos_sin
 from .wrist import wrist_condition_number, wrist_inverse
 
 
@@ -32,10 +32,10 @@ def _pose_inputs(chain: Chain) -> tuple[sp.Matrix, sp.Matrix]:
     return p, R
 
 
-def derive_inverse(model: Model, with_motion: bool) -> InverseKinematics:
+def derive_inverse(model: Model, with_motion: bool, parametric: bool = False) -> InverseKinematics:
     """Derive q from the TCP pose; with motion, the pose's rates are inputs too."""
-    chain = Chain()
-    branches = home_branches(model)
+    chain = Chain(parametric)
+    branches = branch_signs(chain, model)
     prm = arm_parameters(chain, model)
     p, R = _pose_inputs(chain)
     twist: list[sp.Symbol] = []
@@ -95,9 +95,9 @@ class JointToActuator:
     q: sp.Matrix
 
 
-def derive_joint_to_actuator(model: Model) -> JointToActuator:
+def derive_joint_to_actuator(model: Model, parametric: bool = False) -> JointToActuator:
     """Actuator coordinates from the serial joint angles (theta1, beta, alpha, th4, th5, th6)."""
-    chain = Chain()
+    chain = Chain(parametric)
     prm = arm_parameters(chain, model)
     j, jd, jdd = chain.motion_inputs(JOINT_NAMES, "jd", "jdd")
     c1, s1 = chain.let("c_theta1", sp.cos(j[0])), chain.let("s_theta1", sp.sin(j[0]))

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..chain import Chain
-from .geometry import ArmParameters, Z, solve_cos_sin
+from .geometry import ArmParameters, Sign, Z, solve_cos_sin
 
 
 @dataclass
@@ -17,7 +17,7 @@ class LeverPosition:
     disc: sp.Expr
 
 
-def lever_position(chain: Chain, prm: ArmParameters, s1: sp.Expr, sigma: int) -> LeverPosition:
+def lever_position(chain: Chain, prm: ArmParameters, s1: sp.Expr, sigma: Sign) -> LeverPosition:
     """theta1 from the loop |Rz(theta1) L - E|^2 = s1^2, i.e. a cos + b sin = r."""
     E, L = prm.E, prm.L
     a1 = E[0] * L[0] + E[1] * L[1]

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..chain import Chain
-from .geometry import ArmParameters, solve_cos_sin
+from .geometry import ArmParameters, Sign, solve_cos_sin
 
 
 @dataclass
@@ -20,7 +20,7 @@ class OutriggerAngles:
     s_beta: sp.Expr
 
 
-def outrigger_angles(chain: Chain, P_O: sp.Matrix, v: sp.Matrix, sigma_alpha: int) -> OutriggerAngles:
+def outrigger_angles(chain: Chain, P_O: sp.Matrix, v: sp.Matrix, sigma_alpha: Sign) -> OutriggerAngles:
     """alpha, beta from P - D = v = Rz(beta) Ry(-alpha) P_O."""
     ca_, sa_, disc_alpha = solve_cos_sin(chain, "alpha", P_O[2], P_O[0], v[2], sigma_alpha)
     r_xy = chain.let("beta_rx", P_O[0] * ca_ - P_O[2] * sa_)
@@ -30,7 +30,7 @@ def outrigger_angles(chain: Chain, P_O: sp.Matrix, v: sp.Matrix, sigma_alpha: in
     return OutriggerAngles(ca_, sa_, disc_alpha, cb, sb)
 
 
-def carrier_angle(chain: Chain, prm: ArmParameters, P_C: sp.Matrix, sigma: int) -> tuple[sp.Matrix, sp.Expr, sp.Expr]:
+def carrier_angle(chain: Chain, prm: ArmParameters, P_C: sp.Matrix, sigma: Sign) -> tuple[sp.Matrix, sp.Expr, sp.Expr]:
     """vA = P - A, and psi from P - A having no x component in the carrier frame T = C Ry(psi)."""
     vA = P_C - prm.A
     n_psi = chain.let("psi_n", sp.sqrt(vA[0] ** 2 + vA[2] ** 2))

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..chain import Chain
-from .geometry import ArmParameters, Z
+from .geometry import ArmParameters, Sign, Z
 
 
 @dataclass
@@ -17,7 +17,7 @@ class TrianglePosition:
     d_ab: sp.Expr  # |AB| along the column's y
 
 
-def triangle_position(chain: Chain, prm: ArmParameters, s2: sp.Expr, s3: sp.Expr, sigma: int) -> TrianglePosition:
+def triangle_position(chain: Chain, prm: ArmParameters, s2: sp.Expr, s3: sp.Expr, sigma: Sign) -> TrianglePosition:
     """P (column frame) from three spheres: |P - A| = s2, |P - B| = s3, |P - D| = |P_O|."""
     A, B, D, P_O = prm.A, prm.B, prm.D, prm.P_O
     d_ab = B[1] - A[1]

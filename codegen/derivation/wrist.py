@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ..chain import Chain, rot_x, rot_y
+from .geometry import Sign
 
 
 def wrist_rotations(
@@ -27,7 +28,7 @@ def wrist_condition_number(cos_theta5: sp.Expr) -> sp.Expr:
 
 
 def wrist_inverse(
-    chain: Chain, R_O: sp.Matrix, R: sp.Matrix, sigma: int
+    chain: Chain, R_O: sp.Matrix, R: sp.Matrix, sigma: Sign
 ) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Matrix]:
     """theta4, theta5, theta6 from Rx(th4) Ry(th5) Rx(th6) = R_O^T R, theta5 with the sign sigma."""
     Rw = chain.let_matrix("Rw", R_O.T * R)

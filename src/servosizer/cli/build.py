@@ -19,6 +19,7 @@ from .common import fail, load_machine
 from .options import code_dir_option, model_option
 
 DEFAULT_GENERATED = Path("generated") / "reference"
+DEFAULT_PARAMETRIC = Path("generated") / "parametric"
 
 
 @click.command()
@@ -33,7 +34,20 @@ DEFAULT_GENERATED = Path("generated") / "reference"
     default=None,
     help="Comma-separated compiled functions to emit (default: all); a subset compiles faster.",
 )
-def generate(model_path: str | None, out_dir: str | None, check: bool, no_compile: bool, functions: str | None) -> None:
+@click.option(
+    "--parametric",
+    is_flag=True,
+    help="The parametric code (points, mass properties and branch signs as inputs; default --out "
+    "generated/parametric), not the model's baked code.",
+)
+def generate(
+    model_path: str | None,
+    out_dir: str | None,
+    check: bool,
+    no_compile: bool,
+    functions: str | None,
+    parametric: bool,
+) -> None:
     """Derive the model's equations and write (and compile) its C code."""
     chosen = None if functions is None else [name.strip() for name in functions.split(",") if name.strip()]
     try:
@@ -42,23 +56,28 @@ def generate(model_path: str | None, out_dir: str | None, check: bool, no_compil
         fail(f"the build step needs SymPy and CasADi: pip install 'servosizer[codegen]' ({error})")
     try:
         model = load_model(model_path)
-        if out_dir is None:
+        if out_dir is None and parametric:
+            out_dir = str(DEFAULT_PARAMETRIC)
+        elif out_dir is None:
             out_dir = str(DEFAULT_GENERATED if model_path is None else default_code_dir(Path(model_path)))
         target = Path(out_dir)
         build.check_versions()
         if check:
-            stale = build.stale_files(build.generate_sources(model, chosen), target)
+            stale = build.stale_files(build.generate_sources(model, chosen, parametric), target)
             if stale:
                 fail(
                     f"generated code in {target} is stale for model '{model.name}' (hash {model.hash[:12]}…): "
                     f"{', '.join(stale)} differ; run: servosizer generate"
+                    + (" --parametric" if parametric else "")
                     + (f" --model {shlex.quote(model_path)}" if model_path else "")
                     + f" --out {shlex.quote(str(target))}"
                 )
             click.echo(f"{target}: up to date with model '{model.name}' (hash {model.hash[:12]}…)")
             return
         start = time.perf_counter()
-        generated, timings = build.generate(model, target, build=not no_compile, functions=chosen)
+        generated, timings = build.generate(
+            model, target, build=not no_compile, functions=chosen, parametric=parametric
+        )
         total = time.perf_counter() - start
     except (ModelError, build.GeneratorVersionError, RuntimeError, ValueError) as error:
         fail(str(error))

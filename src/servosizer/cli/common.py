@@ -24,6 +24,8 @@ from servosizer.runtime.library import StaleCodeError
 from servosizer.sizing.catalog import Catalog, CatalogError, load_catalog
 from servosizer.sizing.selection import SizingError
 
+from .options import PARAMETRIC_KEY
+
 #: Errors a command reports as bad input (exit 1), without a traceback.
 INPUT_ERRORS = (
     ModelError,
@@ -44,8 +46,11 @@ def fail(message: str) -> NoReturn:
 
 
 def load_machine(model_path: str | None, code_dir: str | None) -> Machine:
-    """The model and its compiled code (a bad model or stale code is refused by the command group)."""
-    return Machine.load(model_path, code_dir)
+    """The model and its compiled code, the parametric code with ``--parametric`` (a bad model or
+    stale code is refused by the command group)."""
+    context = click.get_current_context(silent=True)
+    parametric = bool(context and context.meta.get(PARAMETRIC_KEY))
+    return Machine.load(model_path, code_dir, parametric=parametric)
 
 
 def motor_names(motors: str | None) -> list[str] | None:

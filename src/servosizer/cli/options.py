@@ -47,12 +47,36 @@ model_option = click.option(
     default=None,
     help="Model file (default: the shipped reference model).",
 )
-code_dir_option = click.option(
+#: Where ``--parametric`` is kept for :func:`servosizer.cli.common.load_machine` (the click context's meta).
+PARAMETRIC_KEY = "servosizer.parametric"
+
+
+def _remember_parametric(context: click.Context, _parameter: click.Parameter, value: bool) -> bool:
+    context.meta[PARAMETRIC_KEY] = value
+    return value
+
+
+_code_dir = click.option(
     "--code-dir",
     type=click.Path(file_okay=False),
     default=None,
     help="Directory of the model's generated code (default: MODEL.generated beside the model file).",
 )
+_parametric = click.option(
+    "--parametric",
+    is_flag=True,
+    expose_value=False,
+    callback=_remember_parametric,
+    help="Evaluate with the shipped parametric code (the model's points, mass properties and branch signs "
+    "as inputs): any geometry without generating or compiling; --code-dir then names a parametric build.",
+)
+
+
+def code_dir_option(function: Callable) -> Callable:
+    """``--code-dir`` and ``--parametric``: which compiled code evaluates the model."""
+    return _code_dir(_parametric(function))
+
+
 output_option = click.option("-o", "--output", required=True, type=click.Path(dir_okay=False), help="Output CSV.")
 friction_speed_scale_help = "0: the paper's sign rule; W > 0: smooth friction Mt0 w / sqrt(w^2 + W^2) (rad/s)."
 

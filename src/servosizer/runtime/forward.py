@@ -140,7 +140,7 @@ class ForwardDynamics:
             self.direct_kinematics(q, check_ranges=False)
         drive_block, friction_block = options.input_blocks(self.model, q.shape[0])
         function = self.library["forward_dynamics"]
-        qdd = function(q, qd, torque_nm, drive_block, friction_block, threads=threads)
+        qdd = self.run(function, q, qd, torque_nm, drive_block, friction_block, threads=threads)
         if check:
             checks.check_outputs_finite("forward dynamics", qdd, function.info.outputs)
         return qdd

@@ -24,6 +24,8 @@ from ..model import Model
 
 LIBRARY_NAME = "libservosizer_model.so"
 BUNDLED_MODULE = "servosizer._reference_lib"
+#: The parametric code (the model's numbers as inputs), compiled at install beside the baked one.
+BUNDLED_PARAMETRIC_MODULE = "servosizer._parametric_lib"
 #: Below this many samples a call stays on one thread.
 PARALLEL_MIN_SAMPLES = 20_000
 #: Samples per block of the generated kernels (codegen.emit_c.BLOCK).
@@ -181,6 +183,11 @@ class ModelLibrary:
     def model_hash(self) -> str:
         return self.manifest["model_hash"]
 
+    @property
+    def parametric(self) -> bool:
+        """The points, mass properties and branch signs are inputs: the code serves any geometry."""
+        return bool(self.manifest.get("parametric", False))
+
     def __getitem__(self, name: str) -> CompiledFunction:
         try:
             return self.functions[name]
@@ -191,8 +198,8 @@ class ModelLibrary:
             ) from None
 
 
-def bundled_library_path() -> Path | None:
-    spec = util.find_spec(BUNDLED_MODULE)
+def bundled_library_path(module: str = BUNDLED_MODULE) -> Path | None:
+    spec = util.find_spec(module)
     return Path(spec.origin) if spec and spec.origin else None
 
 
@@ -228,4 +235,38 @@ def load_library(model: Model, code_dir: str | Path | None = None) -> ModelLibra
             f"but model '{model.name}' ({model.source}) has hash {model.hash[:12]}…: the code is stale; "
             f"{regenerate_hint(model, code_dir)}"
         )
+    return library
+
+
+def load_parametric_library(code_dir: str | Path | None = None) -> ModelLibrary:
+    """The parametric library: from ``code_dir``, else the one shipped in the package.
+
+    It serves every model of the architecture; its model blocks must be named as this runtime
+    names the model's numbers (:mod:`servosizer.model.parameters`), else it is stale.
+    """
+    from ..model.parameters import BRANCH_PARAMETER_NAMES, MASS_PARAMETER_NAMES, POINT_PARAMETER_NAMES
+
+    hint = (
+        "reinstall the package (pip install .)"
+        if code_dir is None
+        else f"run: servosizer generate --parametric --out {shlex.quote(str(code_dir))}"
+    )
+    path = Path(code_dir) / LIBRARY_NAME if code_dir is not None else bundled_library_path(BUNDLED_PARAMETRIC_MODULE)
+    if path is None or not path.exists():
+        raise StaleCodeError(f"no parametric compiled code at {path or BUNDLED_PARAMETRIC_MODULE}; {hint}")
+    try:
+        library = ModelLibrary(path)
+    except (OSError, AttributeError, ValueError, KeyError) as error:
+        raise StaleCodeError(
+            f"{path}: not a usable compiled library ({str(error).splitlines()[0][:200]}); {hint}"
+        ) from None
+    if not library.parametric:
+        raise StaleCodeError(f"{path}: a model's baked code, not the parametric code; {hint}")
+    expected = {"points": POINT_PARAMETER_NAMES, "mass": MASS_PARAMETER_NAMES, "branches": BRANCH_PARAMETER_NAMES}
+    for function in library.functions.values():
+        blocks = dict(function.info.inputs)
+        if any(blocks.get(block) != names for block, names in expected.items()):
+            raise StaleCodeError(
+                f"{path}: {function.info.name} takes other model numbers than this servosizer names; {hint}"
+            )
     return library

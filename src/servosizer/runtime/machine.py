@@ -26,10 +26,11 @@ from ..model.names import (
     TWIST_RATE_NAMES,
     rate_names,
 )
+from ..model.parameters import POINT_PARAMETER_NAMES, branch_values, mass_values, point_values
 from . import checks
 from .drives import DriveParameters
 from .forward import ForwardDynamics
-from .library import CompiledFunction, ModelLibrary, load_library
+from .library import CompiledFunction, ModelLibrary, load_library, load_parametric_library
 from .options import DynamicsOptions
 from .result import Result
 
@@ -42,6 +43,7 @@ DYNAMICS_FUNCTIONS = {"exact": "inverse_dynamics", "paper": "inverse_dynamics_pa
 DYNAMICS_KERNELS = (
     *DYNAMICS_FUNCTIONS.values(),
     "motor_torques",
+    "motor_torques_jacobian_points",
     "motor_torques_jacobian",
     "motor_torques_jacobian_rates",
     "motor_torques_jacobian_drive",
@@ -94,11 +96,28 @@ class Machine(ForwardDynamics):
         self.library = library
         self.limits = model.limits()
         self.condition_max = model.spec.singularity.condition_number_max
+        #: The parametric code's model blocks (points, mass properties, branch signs) of this model.
+        self.model_inputs: dict[str, np.ndarray] = {}
+        if library.parametric:
+            self.model_inputs = {
+                "points": point_values(model),
+                "mass": mass_values(model),
+                "branches": branch_values(model),
+            }
+
+    @property
+    def parametric(self) -> bool:
+        return self.library.parametric
 
     @classmethod
-    def load(cls, model_path: str | Path | None = None, code_dir: str | Path | None = None) -> Machine:
-        """Load a model file (default: the shipped reference) and its compiled code."""
+    def load(
+        cls, model_path: str | Path | None = None, code_dir: str | Path | None = None, parametric: bool = False
+    ) -> Machine:
+        """Load a model file (default: the shipped reference) and its compiled code; ``parametric``:
+        the parametric code (shipped, or in ``code_dir``), which takes the model's numbers as inputs."""
         model = load_model(model_path)
+        if parametric:
+            return cls(model, load_parametric_library(code_dir))
         if code_dir is None and model_path is not None:
             candidate = default_code_dir(Path(model_path))
             # A copy of the shipped model needs no code of its own.
@@ -127,11 +146,21 @@ class Machine(ForwardDynamics):
     def function(self, name: str) -> CompiledFunction:
         return self.library[name]
 
+    def run(self, function: CompiledFunction, *inputs: np.ndarray, threads: int | None = None) -> np.ndarray:
+        """``function`` over the samples; the parametric code's model blocks are added, one row for all."""
+        missing = function.info.inputs[len(inputs) :]
+        if missing:
+            single = all(np.ndim(x) == 1 for x in inputs)
+            n = 1 if single else np.shape(inputs[0])[0]
+            rows = [self.model_inputs[block] for block, _ in missing]
+            inputs = (*inputs, *(row if single else np.broadcast_to(row, (n, row.size)) for row in rows))
+        return function(*inputs, threads=threads)
+
     def _evaluate(self, name: str, *inputs: np.ndarray, threads: int | None = None, guard: str | None = None) -> Result:
         """One compiled function over the samples, as named columns; ``guard`` names it when any output
         is not finite (the last check after the specific ones)."""
         function = self.library[name]
-        result = Result(function(*inputs, threads=threads), function.info.outputs)
+        result = Result(self.run(function, *inputs, threads=threads), function.info.outputs)
         if guard is not None:
             checks.check_outputs_finite(guard, result.array, result.names)
         return result
@@ -330,6 +359,33 @@ class Machine(ForwardDynamics):
             out |= _jacobian_blocks(result, kernel_blocks)
         return out
 
+    def motor_torque_point_jacobians(
+        self,
+        q: np.ndarray,
+        qd: np.ndarray,
+        qdd: np.ndarray,
+        options: DynamicsOptions | None = None,
+        *,
+        check: bool = True,
+        check_ranges: bool = True,
+        threads: int | None = None,
+    ) -> dict[str, np.ndarray]:
+        """Motor torques (N, 6) and their Jacobian with respect to the points, "points" (N, 6, 24) in
+        :data:`~servosizer.model.parameters.POINT_PARAMETER_NAMES` order (N m per m): parametric code only."""
+        if not self.parametric:
+            raise ValueError(
+                "the motor torques' Jacobian with respect to the points needs the parametric code "
+                "(Machine.load(..., parametric=True), or --parametric)"
+            )
+        array = self._dynamics("motor_torques_jacobian_points", q, qd, qdd, options, check, check_ranges, threads).array
+        return {"torque": array[:, :6], "points": array[:, 6:].reshape(-1, 6, len(POINT_PARAMETER_NAMES))}
+
+    def for_model(self, model: Model) -> Machine:
+        """The same parametric code evaluating another model of the architecture (no compile)."""
+        if not self.parametric:
+            raise ValueError("only the parametric code evaluates another model; a baked library is one model's")
+        return Machine(model, self.library)
+
     def dynamics_per_drive(
         self,
         function_name: str,
@@ -357,7 +413,7 @@ class Machine(ForwardDynamics):
         drive_block = np.vstack([drive_rows for drive_rows, _ in blocks])
         friction_block = np.vstack([friction_rows for _, friction_rows in blocks])
         function = self.library[function_name]
-        array = function(*stacked, drive_block, friction_block)
+        array = self.run(function, *stacked, drive_block, friction_block)
         results = [Result(array[k * n : (k + 1) * n], function.info.outputs) for k in range(len(blocks))]
         return [results[distinct[drive]] for drive in drives]
 
