@@ -25,6 +25,7 @@ from servosizer_codegen.to_casadi import chain_function
 from servosizer.runtime import DynamicsOptions, Friction, Machine
 
 from .csv_commands import csv_benchmark
+from .parametric import parametric_benchmark
 
 #: CasADi's map goes through DM matrices: it is timed on fewer samples (ops x samples <= this).
 MAP_BUDGET = 3e8
@@ -155,6 +156,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
         figures[group] = row
     console.print(summary_table(figures, samples, repeats, ghz, bandwidth))
     forward = forward_benchmark(machine, q, qd, repeats, console)
+    parametric = parametric_benchmark(machine, samples, repeats, best_time, console)
     table_commands = None
     if csv_rows:
         console.print(f"the table commands on a {csv_rows:,}-row CSV …")
@@ -167,6 +169,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
             "copy_bandwidth_gb_s": bandwidth,
             "figures": figures,
             "forward_dynamics": forward,
+            "parametric": parametric,
             "table_commands": table_commands,
         }
         Path(json_path).write_text(json.dumps(summary, indent=2) + "\n")

@@ -1,5 +1,5 @@
-"""Sweeps on a real Dask cluster (loopback): a killed worker, resuming, infeasible and cached
-geometry variants; workspace maps against direct calls."""
+"""Sweeps on a real Dask cluster (loopback): a killed worker, resuming, geometry variants on the
+parametric code with no compiler, infeasible variants; workspace maps against direct calls."""
 
 from __future__ import annotations
 
@@ -18,8 +18,8 @@ from servosizer.cli import main
 from servosizer.io.files import MARKER
 from servosizer.model import parse_model
 from servosizer.runtime import DynamicsOptions
-from servosizer.runtime.library import StaleCodeError, load_library
-from servosizer.studies.sweep.evaluate import SWEEP_FUNCTIONS, evaluate_variant, variant_file
+from servosizer.runtime.library import load_library
+from servosizer.studies.sweep.evaluate import evaluate_variant, variant_file
 from servosizer.studies.sweep.run import run_sweep
 from servosizer.studies.sweep.summary import pareto_mask
 from servosizer.studies.sweep.variants import SweepError, load_sweep
@@ -88,31 +88,69 @@ def test_a_killed_worker_loses_nothing_and_a_rerun_skips_what_is_stored(tmp_path
     assert again["evaluated_now"] == 1 and again["skipped_as_stored"] == 5 and again["rows"] == 6
 
 
-def test_geometry_variants_infeasible_recorded_and_built_once(tmp_path):
-    spec = tmp_path / "pivot.toml"
+def test_a_geometry_sweep_runs_on_the_parametric_code_with_no_compiler(tmp_path, monkeypatch):
+    """3 pivot positions x 2 leads: the new geometries on the shipped parametric code (no compiler
+    on PATH, and none invoked), each sized as its own compiled code would size it; an impossible
+    pivot recorded with the reason."""
+    spec = tmp_path / "pivots.toml"
     spec.write_text(
-        '[sweep]\nname = "pivot"\n[[parameter]]\npath = "points.E_world_m"\n'
-        "values = [[0.0, -0.66, 0.25], [0.0, -0.1, 0.25]]\n"
+        '[sweep]\nname = "pivots"\n[[parameter]]\npath = "points.E_world_m"\n'
+        "values = [[0.0, -0.65, 0.25], [0.0, -0.66, 0.25], [0.01, -0.67, 0.25]]\n"
+        '[[parameter]]\npath = "drives.screws.lead_m"\nvalues = [[0.005, 0.005, 0.005], [0.010, 0.010, 0.010]]\n'
     )
-    sweep = load_sweep(spec)
-    good, impossible = sweep.variants()
+    monkeypatch.setenv("PATH", str(tmp_path))  # no cc, gcc or clang to be found
+    monkeypatch.setenv("CC", "false")
     out = tmp_path / "out"
+    run = run_sweep(load_sweep(spec), out, workers=1)
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert run["evaluated_now"] == 6 and len(rows) == 6
+    assert all(r["feasible"] for r in rows), [r["reason"] for r in rows]
+    assert all(r["compile_s"] == 0 and r["generate_s"] == 0 for r in rows)
+    assert sum(r["parametric"] for r in rows) == 4  # the shipped pivot runs on the baked code
+    assert not (out / "cache").exists()
+    impossible = load_sweep(spec).variants()[0]
+    impossible.model_data["points"]["E_world_m"] = [0.0, -0.1, 0.25]
     row = evaluate_variant(impossible, None, None, str(out))
     assert not row["feasible"]
     assert "ranges.s1_m" in row["reason"] and "home pose" in row["reason"], row["reason"]
-    first = evaluate_variant(good, None, None, str(out), build_code)
-    assert first["feasible"], first["reason"]
-    cached = out / "cache" / first["model_hash"]
-    assert first["compile_s"] > 0 and (cached / "manifest.json").exists()
-    # only what an evaluation calls is compiled; the rest is refused by name, not missing silently
-    library = load_library(parse_model(good.model_data), cached)
-    assert set(library.functions) == set(SWEEP_FUNCTIONS)
-    with pytest.raises(StaleCodeError, match="no function 'forward_dynamics'"):
-        library["forward_dynamics"]
-    second = evaluate_variant(good, None, None, str(out), build_code)  # the same variant again: no rebuild
-    assert second["compile_s"] == 0 and second["generate_s"] == 0
-    assert second["M1_motor"] == first["M1_motor"]
-    assert pq.read_table(variant_file(out, good.id)).num_rows == 1
+
+
+def test_a_variant_on_the_parametric_code_sizes_as_its_compiled_code(tmp_path):
+    """The same variant sized on its own compiled baked code and on the parametric code."""
+    from servosizer.motion.task_file import load_tasks
+    from servosizer.motion.task_motion import task_motions
+    from servosizer.runtime import Machine
+    from servosizer.sizing.catalog import load_catalog
+    from servosizer.sizing.selection import select_motors
+    from servosizer.studies.sweep.evaluate import machine_for
+
+    spec = tmp_path / "pivot.toml"
+    spec.write_text('[sweep]\nname = "p"\n[[parameter]]\npath = "points.E_world_m"\nvalues = [[0.0, -0.66, 0.25]]\n')
+    model = parse_model(load_sweep(spec).variants()[0].model_data, "variant")
+    code = tmp_path / "code"
+    build_code(
+        model,
+        code,
+        (
+            "direct_kinematics",
+            "inverse_kinematics_motion",
+            "inverse_dynamics",
+            "motor_torques_jacobian_rates",
+            "motor_torques",
+            "inverse_kinematics",
+            "joint_to_actuator_motion",
+        ),
+    )
+    sizings = []
+    for machine in (Machine(model, load_library(model, code)), machine_for(model)):
+        tasks = task_motions(machine, load_tasks(None))
+        sizings.append(select_motors(machine, tasks, load_catalog(None)))
+    assert machine_for(model).parametric
+    baked, parametric = sizings
+    for a, b in zip(baked.selections, parametric.selections, strict=True):
+        assert a.chosen.drivetrain.names() == b.chosen.drivetrain.names()
+    for a, b in zip(baked.dynamics, parametric.dynamics, strict=True):
+        np.testing.assert_allclose(b.result.array, a.result.array, rtol=1e-10, atol=1e-9)
 
 
 def test_map_values_agree_with_direct_calls(machine):

@@ -28,9 +28,7 @@ from .options import FINITE, NON_NEGATIVE, POSITIVE, code_dir_option, model_opti
 @click.option(
     "--workers", default=None, type=click.IntRange(min=1), help="Local worker processes (default: one per core)."
 )
-@out_dir_option(
-    "servosizer-sweep", "Sweep directory: variants/ (one Parquet file per variant), cache/, results.parquet."
-)
+@out_dir_option("servosizer-sweep", "Sweep directory: variants/ (one Parquet file per variant), results.parquet.")
 @click.option(
     "--max-variants", default=MAX_VARIANTS, show_default=True, type=click.IntRange(min=1), help="Most variants."
 )
@@ -58,7 +56,6 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
             scheduler=scheduler,
             workers=workers,
             on_result=advance,
-            build_code=_build_step(),
             max_variants=max_variants,
         )
     table = read_results(out)
@@ -71,15 +68,6 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
         + (f"{run['variants_per_minute']:.1f} variants/min" if run["variants_per_minute"] else "nothing to do")
     )
     console.print(f"results: {out / 'results.parquet'}, {out / 'pareto.png'}, {out / 'summary.json'}")
-
-
-def _build_step():
-    """The build step a geometry variant needs, if it is installed (else such variants are infeasible)."""
-    try:
-        from servosizer_codegen.build import build_code
-    except ImportError:  # pragma: no cover - depends on the install
-        return None
-    return build_code
 
 
 @click.command(name="map")

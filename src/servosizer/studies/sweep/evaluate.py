@@ -1,7 +1,9 @@
-"""One sweep variant, end to end, on whichever worker runs it: validate, build (cached), size, store.
+"""One sweep variant, end to end, on whichever worker runs it: validate, size, store.
 
-The compiled code of a geometry variant is cached by model hash under the sweep's ``cache/``; a
-variant that changes only runtime fields (drives, payload, ranges) uses the shipped code. The
+A variant of the shipped model's geometry and mass properties (drives, payload, ranges) runs on
+the shipped baked code; any other runs on the shipped parametric code, which takes the points,
+mass properties and branch signs as inputs: no variant generates or compiles code (the rows keep
+``generate_s`` and ``compile_s``, now always 0, for the scripts that read them). The
 result row is written as its own Parquet file, atomically, the moment it is done, so that an
 interrupted sweep resumes with what is stored and a variant run twice (a worker died after
 writing) is still stored once.
@@ -9,13 +11,9 @@ writing) is still stored once.
 
 from __future__ import annotations
 
-import fcntl
 import json
 import os
-import shutil
-import tempfile
 import time
-from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +26,7 @@ from servosizer.motion.task_file import TaskError, TaskFile, load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import Machine
 from servosizer.runtime.checks import KinematicsError
-from servosizer.runtime.library import load_library
+from servosizer.runtime.library import ModelLibrary, load_library, load_parametric_library
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.demand import axis_figures, drive_for_motors
 from servosizer.sizing.selection import SizingError, select_motors
@@ -40,64 +38,17 @@ def variant_file(out_dir: Path, variant_id: str) -> Path:
     return out_dir / "variants" / f"{variant_id}.parquet"
 
 
-#: The compiled functions a variant's evaluation calls (tasks, sizing, the timing NLP): a new
-#: geometry compiles these alone, not the full Jacobian, the drive Jacobian or forward dynamics.
-SWEEP_FUNCTIONS = (
-    "direct_kinematics",
-    "inverse_kinematics",
-    "inverse_kinematics_motion",
-    "joint_to_actuator_motion",
-    "inverse_dynamics",
-    "motor_torques",
-    "motor_torques_jacobian_rates",
-)
+_PARAMETRIC: list[ModelLibrary] = []  # loaded once per worker process
 
 
-#: The build step as a sweep calls it: generate and compile ``functions`` of a model into a
-#: directory, returning the timings (``servosizer_codegen.build.build_code``). The command line
-#: hands it in: the studies do not import the build step.
-CodeBuilder = Callable[[Model, Path, Collection[str]], dict[str, float]]
-
-
-def _compiled(model: Model, cache_dir: Path, build_code: CodeBuilder | None) -> tuple[Path | None, dict[str, float]]:
-    """The code directory for a model: the shipped code, or the cache (built there once: workers
-    that need the same model wait on a lock file for the one that builds it)."""
+def machine_for(model: Model) -> Machine:
+    """The shipped model on its baked code; any other geometry or mass variant on the parametric
+    code, which takes the model's numbers as inputs: nothing is generated or compiled."""
     if model.hash == load_model(None).hash:
-        return None, {}
-    if build_code is None:
-        raise ModelError(
-            f"{model.source}: a geometry or mass variant needs its code generated, and no build step was given"
-        )
-    cache_dir.mkdir(parents=True, exist_ok=True)
-    with open(cache_dir / f".{model.hash}.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        try:
-            return _build_once(model, cache_dir, build_code)
-        finally:
-            fcntl.flock(lock, fcntl.LOCK_UN)
-
-
-def _build_once(model: Model, cache_dir: Path, build_code: CodeBuilder) -> tuple[Path, dict[str, float]]:
-    target = cache_dir / model.hash
-    manifest = target / "manifest.json"
-    if manifest.exists() and json.loads(manifest.read_text()).get("model_hash") == model.hash:
-        try:
-            load_library(model, target)
-            return target, {}
-        except Exception:
-            pass
-    cache_dir.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(dir=cache_dir, prefix=f".{model.hash}.tmp-{os.getpid()}-"))
-    try:
-        timings = build_code(model, staging, SWEEP_FUNCTIONS)
-        try:
-            staging.rename(target)  # atomic: another worker may have finished the same hash first
-        except OSError:
-            shutil.rmtree(staging, ignore_errors=True)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
-    return target, timings
+        return Machine(model, load_library(model))
+    if not _PARAMETRIC:
+        _PARAMETRIC.append(load_parametric_library())
+    return Machine(model, _PARAMETRIC[0])
 
 
 def evaluate_variant(
@@ -105,7 +56,6 @@ def evaluate_variant(
     tasks_path: str | None,
     catalog_path: str | None,
     out_dir: str,
-    build_code: CodeBuilder | None = None,
 ) -> dict[str, Any]:
     """Size the motors of one variant; infeasible variants are recorded with the reason."""
     out = Path(out_dir)
@@ -120,6 +70,7 @@ def evaluate_variant(
         "compile_s": 0.0,
         "evaluate_s": 0.0,
         "worker_pid": os.getpid(),
+        "parametric": False,
     }
     for k in range(1, 7):
         row[f"M{k}_motor"] = ""
@@ -131,11 +82,9 @@ def evaluate_variant(
     try:
         model = parse_model(variant.model_data, f"variant {variant.id}")
         row["model_hash"] = model.hash
-        code_dir, timings = _compiled(model, out / "cache", build_code)
-        row["generate_s"] = timings.get("derive_s", 0.0) + timings.get("generate_s", 0.0)
-        row["compile_s"] = timings.get("compile_s", 0.0)
         evaluation = time.perf_counter()
-        machine = Machine(model, load_library(model, code_dir))
+        machine = machine_for(model)
+        row["parametric"] = machine.parametric
         task_file = load_tasks(tasks_path)
         tasks = task_motions(machine, task_file)
         sizing = select_motors(machine, tasks, load_catalog(catalog_path))

@@ -23,7 +23,7 @@ from servosizer.io.files import (
     write_bytes_atomically,
 )
 
-from .evaluate import CodeBuilder, evaluate_variant, parquet_bytes, variant_file
+from .evaluate import evaluate_variant, parquet_bytes, variant_file
 from .variants import MAX_VARIANTS, Sweep
 
 
@@ -44,15 +44,12 @@ def run_sweep(
     workers: int | None = None,
     client=None,
     on_result: Callable[[dict[str, Any], int, int], None] | None = None,
-    build_code: CodeBuilder | None = None,
     max_variants: int = MAX_VARIANTS,
 ) -> dict[str, Any]:
     """Evaluate every variant not yet stored; returns timing figures of this run.
 
     ``out_dir`` must be absent, empty, or a sweep directory of ours (marked); it is marked.
 
-    ``build_code`` generates and compiles a geometry variant's code (the build step's
-    ``servosizer_codegen.build.build_code``); without it such variants are recorded infeasible.
     """
     from dask.distributed import Client, as_completed
 
@@ -60,7 +57,7 @@ def run_sweep(
     out = check_output_directory(out_dir)
     (out / "variants").mkdir(parents=True, exist_ok=True)
     mark_output_directory(out, "servosizer sweep")
-    for directory in (out, out / "variants", out / "cache"):
+    for directory in (out, out / "variants"):
         remove_stale_temporaries(directory)
     todo = [v for v in variants if not variant_file(out, v.id).exists()]
     owned = client is None
@@ -82,9 +79,7 @@ def run_sweep(
         tasks_path = str(sweep.tasks_path) if sweep.tasks_path else None
         catalog_path = str(sweep.catalog_path) if sweep.catalog_path else None
         futures = [
-            client.submit(
-                evaluate_variant, v, tasks_path, catalog_path, str(out), build_code, key=f"variant-{v.id}", retries=3
-            )
+            client.submit(evaluate_variant, v, tasks_path, catalog_path, str(out), key=f"variant-{v.id}", retries=3)
             for v in todo
         ]
         for done, future in enumerate(as_completed(futures), start=1):
