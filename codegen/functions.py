@@ -226,10 +226,11 @@ def _dynamics_blocks(dyn: Dynamics) -> list[tuple[str, list[sp.Symbol]]]:
     ]
 
 
-#: The parametric library's functions: those a geometry or mass variant's sizing calls (a sweep's),
-#: and the motor torques' Jacobian with respect to the points (the geometry optimisation's).
+#: The parametric library's functions: those a geometry or mass variant's sizing and report call
+#: (a sweep's), and the motor torques' Jacobian with respect to the points (the geometry study's).
 PARAMETRIC_FUNCTIONS = (
     "direct_kinematics",
+    "body_poses",
     "inverse_kinematics",
     "inverse_kinematics_motion",
     "joint_to_actuator_motion",

@@ -28,9 +28,11 @@ class Sources:
 
 
 def model_record(machine: Machine, source: str) -> dict[str, str]:
-    """The model a result came from: name, file and hash (with the version of servosizer, every
-    summary.json starts with it)."""
-    return {"name": machine.model.name, "source": source, "sha256": machine.model.hash}
+    """The model a result came from: name, file, hash and the code that evaluated it ("baked": the
+    model's own generated code, "parametric": the parametric code) (with the version of servosizer,
+    every summary.json starts with it)."""
+    code = "parametric" if machine.parametric else "baked"
+    return {"name": machine.model.name, "source": source, "sha256": machine.model.hash, "code": code}
 
 
 def _finite(value: float) -> float | None:

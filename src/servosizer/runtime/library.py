@@ -192,6 +192,11 @@ class ModelLibrary:
         try:
             return self.functions[name]
         except KeyError:
+            if self.parametric:
+                raise StaleCodeError(
+                    f"the parametric code has no function '{name}' (it has {', '.join(sorted(self.functions))}): "
+                    "run without --parametric, on the model's own generated code"
+                ) from None
             raise StaleCodeError(
                 f"{self.path}: the compiled code has no function '{name}'; regenerate it with "
                 "'servosizer generate' (and reinstall for the shipped model)"
