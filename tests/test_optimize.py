@@ -3,6 +3,7 @@ reported gradients equal finite differences, and the time-optimal profile beats 
 
 from __future__ import annotations
 
+import csv
 import json
 
 import numpy as np
@@ -14,8 +15,10 @@ from servosizer.motion.moves import TOOL_DOWN
 from servosizer.motion.path import LinearPath
 from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
+from servosizer.runtime import DynamicsOptions
 from servosizer.sizing.catalog import load_catalog
 from servosizer.studies.optimize.drive_design import AVAILABLE_LEADS_M, AVAILABLE_RATIOS
+from servosizer.studies.optimize.motions import MOTION_COLUMNS
 from servosizer.studies.optimize.studies import design_study, timing_study
 
 from .conftest import ROOT
@@ -103,3 +106,49 @@ def test_optimize_command(tmp_path):
     assert summary["drives"]["solver"]["wall_time_s"] > 0
     assert set(summary["drive"]) == {"lead_m", "wrist_reduction", "shaft_inertia_kg_m2", "friction_torque_nm"}
     render_in_chromium(out / "report.html", tmp_path, figures=1 + 6 + 1)
+    # every optimum exported as samples and as a task file the other commands take
+    assert set(summary["motions"]) == {"triangle", "trapezoid", "time_optimal"}
+    for name, record in summary["motions"].items():
+        assert (out / record["samples"]).is_file() and (out / record["task"]).is_file()
+        with open(out / record["samples"], newline="") as handle:
+            rows = list(csv.DictReader(handle))
+        assert list(rows[0]) == list(MOTION_COLUMNS)
+        t = np.array([float(r["t_s"]) for r in rows])
+        assert t[-1] == pytest.approx(
+            timing[{"triangle": "triangular", "trapezoid": "trapezoidal"}.get(name, name)]["duration_s"], rel=1e-9
+        )
+        assert np.diff(t).max() <= (1 + 1e-9) / 2000  # at least 2 kHz
+    sized = tmp_path / "sized"
+    result = CliRunner().invoke(main, ["size", "--task", str(out / "motions/trapezoid.toml"), "--out", str(sized)])
+    # sized (3: the fastest trapezoid for the chosen motors leaves M1 and M2 no catalog drive train with
+    # a margin: the timing constrains peak, speed and RMS torque, the sizing checks the screws too)
+    assert result.exit_code in (0, 3), result.output
+    sized_summary = json.loads((sized / "summary.json").read_text())
+    assert sized_summary["tasks"][0]["duration_s"] == pytest.approx(timing["trapezoidal"]["duration_s"], rel=1e-9)
+    simulated = tmp_path / "simulated"
+    motors = ",".join(timing["motors"])
+    arguments = ["simulate", "--task", str(out / "motions/time_optimal.toml"), "--motors", motors]
+    result = CliRunner().invoke(main, [*arguments, "--out", str(simulated)])
+    assert result.exit_code == 0, result.output
+
+
+def test_an_exported_motion_holds_its_own_dynamics(machine, timing, tmp_path):
+    """The exported table's torques and speeds are the compiled dynamics of its own samples, and its task
+    file reads back to exactly those samples."""
+    from servosizer.motion.task_file import load_tasks as read_tasks
+    from servosizer.studies.optimize.motions import motion_csv, motion_table, motion_task, peak_path_jerk
+
+    problem = timing.problem
+    table = motion_table(problem, timing.optimal)
+    options = DynamicsOptions(drive=problem.drive, payload_kg=problem.payload_kg)
+    q, qd, qdd = table[:, 1:7], table[:, 7:13], table[:, 13:19]
+    dynamics = machine.inverse_dynamics(q, qd, qdd, options, check_ranges=False)
+    np.testing.assert_array_equal(table[:, 19:25], dynamics.vector("M", "123456"))
+    np.testing.assert_allclose(table[:, 25:31], problem.drive.motor_rates(qd), rtol=1e-12, atol=1e-12)
+    (tmp_path / "m.csv").write_text(motion_csv(table))
+    (tmp_path / "m.toml").write_text(motion_task("m", "a test", table, problem.payload_kg, "m.csv"))
+    motion = task_motions(machine, read_tasks(tmp_path / "m.toml"))[0]
+    np.testing.assert_array_equal(motion.t, table[:, 0] - table[0, 0])
+    np.testing.assert_array_equal(motion.q, q)
+    # the NLP's piecewise-constant path acceleration steps at every node: the jerk is the step over 0.5 ms
+    assert peak_path_jerk(problem, timing.optimal) > 100.0

@@ -132,3 +132,45 @@ def test_malformed_task_file_names_task_move_and_field(machine, change, message)
 def test_unreadable_task_file(tmp_path):
     with pytest.raises(TaskError, match="cannot read"):
         load_tasks(tmp_path / "none.toml")
+
+
+def _sampled_task(tmp_path, rows: np.ndarray, file: str = "m.csv", start: np.ndarray | None = None):
+    from servosizer.studies.optimize.motions import MOTION_COLUMNS
+
+    header = ",".join(MOTION_COLUMNS[:19])
+    (tmp_path / "m.csv").write_text(header + "\n" + "\n".join(",".join(f"{v:.17g}" for v in r) for r in rows) + "\n")
+    q0 = rows[0, 1:7] if start is None else start
+    wrist = ", ".join(f"{v:.17g}" for v in np.degrees(q0[3:]))
+    text = (
+        f'[[task]]\nname = "s"\nstart = {{ strokes_m = [{", ".join(f"{v:.17g}" for v in q0[:3])}], '
+        f'wrist_deg = [{wrist}] }}\n[[task.move]]\ntype = "sampled"\nfile = "{file}"\n'
+    )
+    (tmp_path / "s.toml").write_text(text)
+    return tmp_path / "s.toml"
+
+
+def test_a_sampled_move_is_taken_as_given_and_its_bad_rows_are_named(machine, tmp_path):
+    line = reference_line("trapezoidal").actuator_motion(machine, 500.0, check_ranges=False)
+    rows = np.column_stack([line.t + 3.0, line.q, line.qd, line.qdd])
+    motion = task_motions(machine, load_tasks(_sampled_task(tmp_path, rows)))[0]
+    np.testing.assert_allclose(motion.t, line.t, rtol=0, atol=1e-12)  # its own times, from 0
+    np.testing.assert_array_equal(motion.q, line.q)
+    assert [s.kind for s in motion.segments] == ["sampled"]
+    bad = rows.copy()
+    bad[5, 9] = np.nan
+    with pytest.raises(TaskError, match=r"move\[0\]: m.csv, row 6: qd_s3 is not finite"):
+        load_tasks(_sampled_task(tmp_path, bad))
+    bad = rows.copy()
+    bad[7, 0] = bad[6, 0]
+    with pytest.raises(TaskError, match=r"row 8: t_s must increase"):
+        load_tasks(_sampled_task(tmp_path, bad))
+    with pytest.raises(TaskError, match=r"m.csv starts 0.01 away from where the last move ended in s1"):
+        task_motions(machine, load_tasks(_sampled_task(tmp_path, rows, start=rows[0, 1:7] + [0.01, 0, 0, 0, 0, 0])))
+    with pytest.raises(TaskError, match=r"must be a file name relative to the task file"):
+        load_tasks(_sampled_task(tmp_path, rows, file="../m.csv"))
+    with pytest.raises(TaskError, match=r"m.csv: row 1 \(line 2\) has 10 cells, the header 19"):
+        load_tasks(_sampled_task(tmp_path, rows[:, :10]))
+    # without a directory (the workbench): refused, nothing read
+    data = tomllib.loads(_sampled_task(tmp_path, rows).read_text())
+    with pytest.raises(TaskError, match=r"reads 'm.csv' beside its task file.*the workbench reads no files"):
+        parse_tasks(data, "request")

@@ -132,6 +132,12 @@ def read_chunks(path: str | Path) -> Iterator[TableChunk]:
         raise _explain(str(path), header, error) from None
 
 
+def read_columns(path: str | Path, names: Sequence[str]) -> np.ndarray:
+    """The named columns of the whole file as an (N, k) float array (errors name row, line and column)."""
+    parts = [chunk.columns(names) for chunk in read_chunks(path)]
+    return np.concatenate(parts) if parts else np.empty((0, len(names)))
+
+
 def _explain(path: str, header: list[str], error: Exception) -> TableError:
     """The named error behind one of pyarrow's: a short or long row, text that is not UTF-8."""
     try:

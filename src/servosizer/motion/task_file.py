@@ -3,8 +3,10 @@
 A task file (TOML, documented in ``docs/task-format.md``) holds one or more
 ``[[task]]`` tables, each with a start pose and a list of ``[[task.move]]``
 tables: ``linear`` (rectilinear TCP move at constant orientation), ``joint``
-and ``actuator`` (synchronized point-to-point moves) and ``dwell``. Every move
-goes from rest to rest, from where the previous one ended; each may set its
+and ``actuator`` (synchronized point-to-point moves), ``dwell``, and ``sampled``
+(a motion given sample by sample in a CSV file beside the task file, as
+``servosizer optimize`` exports its optima). Every move starts from where the
+previous one ended; the planned ones go from rest to rest; each may set its
 own payload. A task that ``repeat``\\ s is a cycle: it must end where it starts.
 
 Errors name the file, the task, the move and the time at which it fails.
@@ -18,9 +20,12 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+import numpy as np
+from pydantic import Field, PrivateAttr, model_validator
 
+from ..io.tables import TableError, read_columns
 from ..io.toml_input import StrictModel, item_locator, parse_toml, read_toml, validate
+from ..model.names import Q_NAMES
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec6 = Annotated[list[float], Field(min_length=6, max_length=6)]
@@ -106,8 +111,26 @@ class Dwell(_Move):
     duration_s: float = Field(gt=0.0)
 
 
-Move = Annotated[Linear | Joint | Actuator | Dwell, Field(discriminator="type")]
-MOVE_TYPES = frozenset({"linear", "joint", "actuator", "dwell"})
+#: The columns a sampled move's file must have (those of samples.csv; others are ignored).
+SAMPLED_COLUMNS = ("t_s", *(f"{prefix}_{name}" for prefix in ("q", "qd", "qdd") for name in Q_NAMES))
+
+
+class Sampled(_Move):
+    type: Literal["sampled"]
+    file: str = Field(min_length=1, description="CSV beside the task file: t_s, q_*, qd_*, qdd_* (actuator space)")
+    _samples: np.ndarray | None = PrivateAttr(default=None)  # (N, 19), read when the task file is loaded
+
+    @property
+    def samples(self) -> np.ndarray:
+        if self._samples is None:
+            raise ValueError(
+                f"the samples of {self.file!r} were not read (a sampled move needs its task file's directory)"
+            )
+        return self._samples
+
+
+Move = Annotated[Linear | Joint | Actuator | Dwell | Sampled, Field(discriminator="type")]
+MOVE_TYPES = frozenset({"linear", "joint", "actuator", "dwell", "sampled"})
 
 
 class TaskSpec(StrictModel):
@@ -143,15 +166,56 @@ class TaskFile:
 
 
 def load_tasks(path: str | Path | None = None) -> TaskFile:
-    """A task file, or the shipped reference task (``None``)."""
+    """A task file, or the shipped reference task (``None``); a sampled move's file is read from
+    the task file's directory."""
     if path is None:
         source = "reference-task.toml (shipped)"
         text = resources.files("servosizer.data").joinpath("reference-task.toml").read_text()
         return parse_tasks(parse_toml(text, source, TaskError), source)
-    return parse_tasks(read_toml(path, TaskError, "task file"), str(path))
+    return parse_tasks(read_toml(path, TaskError, "task file"), str(path), Path(path).resolve().parent)
 
 
-def parse_tasks(data: dict, source: str) -> TaskFile:
-    """Validate a task file given as a nested dict (as read from TOML); errors name task and move."""
+def parse_tasks(data: dict, source: str, directory: Path | None = None) -> TaskFile:
+    """Validate a task file given as a nested dict (as read from TOML); errors name task and move.
+
+    ``directory``: where a sampled move's file is looked for; without one (a task sent to the
+    workbench) a sampled move is refused: nothing reads a path the user did not pass.
+    """
     locate = item_locator(data, ("name", "type"), MOVE_TYPES)
-    return TaskFile(source, validate(TaskFileSpec, data, source, "task file", TaskError, locate))
+    spec = validate(TaskFileSpec, data, source, "task file", TaskError, locate)
+    for i, task in enumerate(spec.task):
+        for j, move in enumerate(task.move):
+            if isinstance(move, Sampled):
+                where = f"{source}: task[{i}] ({task.name!r}).move[{j}]" + (f" ({move.name!r})" if move.name else "")
+                move._samples = _read_samples(move.file, directory, where)
+    return TaskFile(source, spec)
+
+
+def _read_samples(file: str, directory: Path | None, where: str) -> np.ndarray:
+    """A sampled move's (N, 19) samples: t_s, q, qd, qdd, checked (finite, times increasing)."""
+    if directory is None:
+        raise TaskError(
+            f"{where}: a sampled move reads {file!r} beside its task file, and this task came without a "
+            "directory (the workbench reads no files): size it with the command line"
+        )
+    path = Path(file)
+    if path.is_absolute() or ".." in path.parts:
+        raise TaskError(f"{where}.file: {file!r} must be a file name relative to the task file's directory")
+    try:
+        samples = read_columns(directory / path, SAMPLED_COLUMNS)
+    except TableError as error:
+        raise TaskError(f"{where}: {error}") from None
+    if samples.shape[0] < 2:
+        raise TaskError(f"{where}: {file} has {samples.shape[0]} sample(s); a sampled move needs at least 2")
+    bad = ~np.isfinite(samples)
+    if bad.any():
+        row, column = (int(k) for k in np.argwhere(bad)[0])
+        raise TaskError(f"{where}: {file}, row {row + 1}: {SAMPLED_COLUMNS[column]} is not finite")
+    steps = np.diff(samples[:, 0])
+    if not (steps > 0).all():
+        row = int(np.flatnonzero(steps <= 0)[0]) + 1
+        raise TaskError(
+            f"{where}: {file}, row {row + 1}: t_s must increase "
+            f"(it goes from {samples[row - 1, 0]} to {samples[row, 0]})"
+        )
+    return samples

@@ -15,7 +15,7 @@ from ..runtime import Machine
 from ..runtime.checks import KinematicsError
 from .moves import ActuatorMotion, LinearMove, PointToPointMove
 from .profiles import Profile, sample_count, sample_times
-from .task_file import DEG, Actuator, Dwell, Joint, Linear, Start, TaskError, TaskFile, TaskSpec
+from .task_file import DEG, Actuator, Dwell, Joint, Linear, Sampled, Start, TaskError, TaskFile, TaskSpec
 
 
 @dataclass(frozen=True)
@@ -125,14 +125,14 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
         except (KinematicsError, ValueError) as error:
             raise TaskError(f"{context}, at t = {clock:.3f} s: {error}") from None
         budget.take(duration_s, spec.rate_hz, context)
-        if planned is not None:
+        if planned is not None and not isinstance(planned, SampledMotion):
             warning = check_sampling(planned.profile, spec.rate_hz, context, _travel(planned))
             if warning is not None:
                 warnings.append(warning)
         try:
             motion = _execute(machine, planned, duration_s, q, spec.rate_hz, not spec.allow_range_violations)
         except KinematicsError as error:
-            local = sample_times(duration_s, spec.rate_hz)
+            local = planned.t if isinstance(planned, SampledMotion) else sample_times(duration_s, spec.rate_hz)
             time = clock + float(local[min(error.sample, local.size - 1)])
             raise TaskError(f"{context}, at t = {time:.3f} s: {error}") from None
         except ValueError as error:
@@ -205,6 +205,27 @@ def _joints_of(machine: Machine, q: np.ndarray) -> np.ndarray:
     return np.array([result["theta1"][0], result["beta"][0], result["alpha"][0], *q[3:]])
 
 
+@dataclass(frozen=True)
+class SampledMotion:
+    """A sampled move's motion as given (its own sample times, from 0)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    file: str
+
+    def __init__(self, samples: np.ndarray, file: str) -> None:
+        object.__setattr__(self, "t", samples[:, 0] - samples[0, 0])
+        for name, columns in (("q", slice(1, 7)), ("qd", slice(7, 13)), ("qdd", slice(13, 19))):
+            object.__setattr__(self, name, np.ascontiguousarray(samples[:, columns]))
+        object.__setattr__(self, "file", file)
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t[-1])
+
+
 def _travel(planned: LinearMove | PointToPointMove) -> float:
     """The largest distance a coordinate covers (m or rad): the line's length, or the largest change."""
     if isinstance(planned, LinearMove):
@@ -212,10 +233,20 @@ def _travel(planned: LinearMove | PointToPointMove) -> float:
     return float(np.max(np.abs(np.subtract(planned.end, planned.start))))
 
 
-def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell, q: np.ndarray):
+def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell | Sampled, q: np.ndarray):
     """The move as a trajectory object from the current actuator coordinates, and its duration (s)."""
     if isinstance(move, Dwell):
         return None, move.duration_s
+    if isinstance(move, Sampled):
+        motion = SampledMotion(move.samples, move.file)
+        gap = np.abs(motion.q[0] - q)
+        if gap.max() > 1e-6:
+            k = int(np.argmax(gap))
+            raise ValueError(
+                f"{move.file} starts {gap[k]:.3g} away from where the last move ended in {Q_NAMES[k]}: "
+                "its first sample must be the pose the task is in"
+            )
+        return motion, motion.duration_s
     if isinstance(move, Linear):
         start = machine.direct_kinematics(q[None, :], check_ranges=False)
         line = LinearMove(
@@ -261,6 +292,9 @@ def _execute(
         t = sample_times(duration_s, rate_hz)
         zero = np.zeros((t.size, 6))
         return ActuatorMotion(t, np.repeat(q[None, :], t.size, axis=0), zero, zero.copy())
+    if isinstance(planned, SampledMotion):
+        machine.direct_kinematics(planned.q, check_ranges=check_ranges)  # reach and ranges, naming the sample
+        return ActuatorMotion(planned.t, planned.q, planned.qd, planned.qdd)
     motion = planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges)
     if isinstance(planned, LinearMove):
         _continue_wrist(motion.q, q)

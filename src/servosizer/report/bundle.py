@@ -95,6 +95,7 @@ def optimization_files(
 ) -> tuple[dict[str, bytes], dict[str, Any]]:
     """The optimisation report: HTML, figures and summary.json (either study may be None)."""
     from servosizer import __version__
+    from servosizer.studies.optimize.motions import motion_files
 
     from .optimization_figures import design_figure, speed_profile_figure, torque_speed_comparison
 
@@ -106,6 +107,7 @@ def optimization_files(
     if design is not None:
         pictures["design"] = lambda: design_figure(design)
     figures_png = _render_figures(pictures, None)
+    motions, motion_record = motion_files(timing) if timing is not None else ({}, None)
     summary = {
         "servosizer_version": __version__,
         "model": model_record(machine, sources["model"]),
@@ -114,8 +116,9 @@ def optimization_files(
         "drive": drive_record(drive),
         "timing": timing.record() if timing is not None else None,
         "drives": design.record() if design is not None else None,
+        "motions": motion_record,
     }
-    files = {f"figures/{name}.png": data for name, data in figures_png.items()}
+    files = {f"figures/{name}.png": data for name, data in figures_png.items()} | motions
     files["report.html"] = render("optimization.html.j2", figures_png, summary=summary).encode()
     files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False, default=_plain) + "\n").encode()
     return files, summary
