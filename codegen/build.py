@@ -17,7 +17,7 @@ from servosizer.model import Model
 
 from .compile import compile_shared_library
 from .emit_c import Signature, batch_source, casadi_source, count_operations, manifest_source, sincos_source
-from .functions import FunctionSpec, dynamics_functions, kinematics_functions, parametric_functions
+from .functions import ComposedSpec, FunctionSpec, dynamics_functions, kinematics_functions, parametric_functions
 from .to_casadi import chain_function
 
 GENERATOR = "servosizer_codegen"
@@ -73,20 +73,42 @@ def header(model: Model, parametric: bool = False) -> str:
     )
 
 
-def function_specs(model: Model, parametric: bool = False) -> list[FunctionSpec]:
+def function_specs(model: Model, parametric: bool = False) -> list[FunctionSpec | ComposedSpec]:
     """Every compiled function of the baked code, or those of the parametric code."""
     if parametric:
         return parametric_functions(model)
     return kinematics_functions(model) + dynamics_functions(model)
 
 
-def casadi_functions(specs: list[FunctionSpec]) -> list[ca.Function]:
-    return [
-        chain_function(
-            spec.name, spec.chain, spec.inputs, [expr for _, expr in spec.outputs], spec.jacobian, spec.solve
-        )
-        for spec in specs
-    ]
+Spec = FunctionSpec | ComposedSpec
+
+
+def casadi_functions(specs: list[Spec], parts: dict[str, FunctionSpec] | None = None) -> list[ca.Function]:
+    """The CasADi function of each spec; a composed one from its parts (``parts``: by name)."""
+    parts = parts or {spec.name: spec for spec in specs if isinstance(spec, FunctionSpec)}
+    built: dict[str, ca.Function] = {}
+
+    def build(spec: Spec) -> ca.Function:
+        if spec.name not in built:
+            if isinstance(spec, ComposedSpec):
+                inputs, out = spec.compose({name: build(parts[name]) for name in spec.parts})
+                names = [block for block, _ in spec.inputs]
+                built[spec.name] = ca.Function(spec.name, inputs, [ca.cse(out)], names, ["out"])
+            else:
+                outputs = [expr for _, expr in spec.outputs]
+                built[spec.name] = chain_function(
+                    spec.name, spec.chain, spec.inputs, outputs, spec.jacobian, spec.solve
+                )
+        return built[spec.name]
+
+    return [build(spec) for spec in specs]
+
+
+def element_names(spec: Spec) -> list[tuple[str, list[str]]]:
+    """Each input block's element names."""
+    if isinstance(spec, ComposedSpec):
+        return [(block, list(names)) for block, names in spec.inputs]
+    return [(block, [s.name for s in symbols]) for block, symbols in spec.inputs]
 
 
 def generate_sources(model: Model, functions: Collection[str] | None = None, parametric: bool = False) -> Generated:
@@ -98,25 +120,29 @@ def generate_sources(model: Model, functions: Collection[str] | None = None, par
     """
     start = time.perf_counter()
     specs = function_specs(model, parametric)
+    parts = {spec.name: spec for spec in specs if isinstance(spec, FunctionSpec)}
     if functions is not None:
         unknown = sorted(set(functions) - {spec.name for spec in specs})
         if unknown:
             raise ValueError(f"unknown function(s) {unknown}; choose from {[spec.name for spec in specs]}")
         specs = [spec for spec in specs if spec.name in functions]
-    compiled = casadi_functions(specs)
+    compiled = casadi_functions(specs, parts)
     seconds = time.perf_counter() - start
     signatures = []
     manifest_functions = []
     for spec, function in zip(specs, compiled, strict=True):
         n_ops = count_operations(function)
-        blocks = tuple((block, len(symbols)) for block, symbols in spec.inputs)
+        elements = element_names(spec)
+        blocks = tuple((block, len(names)) for block, names in elements)
         names = spec.output_names()
+        if len(names) != function.numel_out(0):
+            raise ValueError(f"{spec.name}: {len(names)} output names for {function.numel_out(0)} outputs")
         signatures.append(Signature(spec.name, blocks, len(names), n_ops))
         manifest_functions.append(
             {
                 "name": spec.name,
                 "doc": spec.doc,
-                "inputs": [{"name": block, "elements": [s.name for s in symbols]} for block, symbols in spec.inputs],
+                "inputs": [{"name": block, "elements": names} for block, names in elements],
                 "outputs": names,
                 "operations": n_ops,
             }
@@ -133,8 +159,8 @@ def generate_sources(model: Model, functions: Collection[str] | None = None, par
         manifest["parametric"] = True
     text_header = header(model, parametric)
     files: dict[str, str] = {}
-    for function in compiled:
-        files[f"batch_{function.name()}.c"] = batch_source(function, text_header)
+    for spec, function in zip(specs, compiled, strict=True):
+        files[f"batch_{function.name()}.c"] = batch_source(function, text_header, spec.scalar_only)
         files[f"casadi_{function.name()}.c"] = casadi_source(function, text_header)
     files["batch_sincos.c"] = sincos_source(text_header)
     files["manifest.c"] = ""

@@ -239,8 +239,25 @@ def _render(template: str, **context: object) -> str:
     return TEMPLATES.get_template(template).render(**context)
 
 
-def batch_source(function: ca.Function, header: str) -> str:
-    """One function's batched kernel and its two strided entry points (a translation unit)."""
+def batch_source(function: ca.Function, header: str, scalar_only: bool = False) -> str:
+    """One function's batched kernel and its two strided entry points (a translation unit).
+
+    ``scalar_only``: no batched kernel (a huge function, whose kernel would take gcc minutes): both
+    entry points run CasADi's scalar code once per sample.
+    """
+    if scalar_only:
+        return (
+            "\n".join(
+                [
+                    header,
+                    _prelude(False),
+                    _scalar_declaration(function),
+                    _entry(function, scalar=True),
+                    _alias(function),
+                ]
+            )
+            + "\n"
+        )
     large = count_operations(function) > LARGE_KERNEL
     body = kernel_body(function)
     out = [header, _prelude(large)]
@@ -339,6 +356,18 @@ def _entry(function: ca.Function, scalar: bool, fallback: bool = False) -> str:
         sz_res=max(function.sz_res(), 1),
         sz_iw=max(function.sz_iw(), 1),
         sz_w=max(function.sz_w(), 1),
+    )
+
+
+def _alias(function: ca.Function) -> str:
+    """The batched entry point of a scalar-only function: CasADi's code per sample."""
+    name = function.name()
+    return (
+        f"SS_EXPORT int ss_{name}(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,\n"
+        f"    double* out, long out_sample_stride, long out_elem_stride, long n) {{\n"
+        f"  return ss_{name}_scalar(in, in_sample_stride, in_elem_stride, out, out_sample_stride, "
+        "out_elem_stride, n);\n"
+        "}"
     )
 
 

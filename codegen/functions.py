@@ -2,12 +2,23 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import casadi as ca
 import sympy as sp
 
 from servosizer.model import Model
-from servosizer.model.names import BODY_NAMES, PASSIVE_NAMES, Q_NAMES, ROTATION_NAMES, XYZ
+from servosizer.model.names import (
+    BODY_NAMES,
+    DRIVE_PARAMETER_NAMES,
+    FRICTION_PARAMETER_NAMES,
+    PASSIVE_NAMES,
+    POSE_NAMES,
+    Q_NAMES,
+    ROTATION_NAMES,
+    XYZ,
+)
 from servosizer.model.parameters import BRANCH_PARAMETER_NAMES, MASS_PARAMETER_NAMES, POINT_PARAMETER_NAMES
 
 from .chain import Chain
@@ -37,6 +48,7 @@ class FunctionSpec:
     jacobian: tuple[int, tuple[str, ...]] | None = None
     solve: tuple[str, list[sp.Symbol], str] | None = None
     output_labels: list[str] | None = None  # names of a solve's results (the outputs name the equations)
+    scalar_only: bool = False  # emit CasADi's scalar C alone, no batched kernel (a huge kernel: compile time)
 
     def output_names(self) -> list[str]:
         if self.output_labels is not None:
@@ -238,6 +250,7 @@ PARAMETRIC_FUNCTIONS = (
     "motor_torques",
     "motor_torques_jacobian_rates",
     "motor_torques_jacobian_points",
+    "task_torques_jacobian_points",
 )
 #: The model's numbers as input blocks of the parametric code, named as the runtime names them.
 MODEL_BLOCKS = (
@@ -247,7 +260,7 @@ MODEL_BLOCKS = (
 )
 
 
-def parametric_functions(model: Model) -> list[FunctionSpec]:
+def parametric_functions(model: Model) -> list[FunctionSpec | ComposedSpec]:
     """:data:`PARAMETRIC_FUNCTIONS` with the points, mass properties and branch signs as inputs.
 
     The derivation is the baked one; the model's numbers are its symbols, here made input blocks
@@ -257,14 +270,18 @@ def parametric_functions(model: Model) -> list[FunctionSpec]:
     lean = specs["motor_torques"]
     specs["motor_torques_jacobian_points"] = FunctionSpec(
         "motor_torques_jacobian_points",
-        "motor torques and their Jacobian with respect to the points (N m per m)",
+        "motor torques and their Jacobian with respect to the points at given (q, qd, qdd) (N m per m)",
         lean.chain,
         list(lean.inputs),
         list(lean.outputs),
         jacobian=(6, ("points",)),
+        scalar_only=True,
     )
-    out = []
+    out: list[FunctionSpec | ComposedSpec] = []
     for name in PARAMETRIC_FUNCTIONS:
+        if name == "task_torques_jacobian_points":
+            out.append(task_torques_spec())
+            continue
         spec = specs[name]
         blocks = [(block, [sp.Symbol(n, real=True) for n in names]) for block, names in MODEL_BLOCKS]
         declared = {symbol.name for symbol in spec.chain.parameters}
@@ -274,3 +291,75 @@ def parametric_functions(model: Model) -> list[FunctionSpec]:
         spec.inputs = [*spec.inputs, *blocks]
         out.append(spec)
     return out
+
+
+@dataclass
+class ComposedSpec:
+    """A compiled function that composes other functions' CasADi graphs (not one SymPy chain).
+
+    ``compose`` takes the parts' CasADi functions by name and returns the SX inputs (one per block
+    of ``inputs``) and the outputs, Jacobian entries included, as one column.
+    """
+
+    name: str
+    doc: str
+    parts: tuple[str, ...]
+    inputs: list[tuple[str, list[str]]]
+    names: list[str]
+    compose: Callable[[dict[str, ca.Function]], tuple[list[ca.SX], ca.SX]]
+    scalar_only: bool = True
+
+    def output_names(self) -> list[str]:
+        return list(self.names)
+
+
+#: What the task function returns beside the torques (from the inverse kinematics), and what of it
+#: it differentiates: the motion in actuator space and the reach and conditioning diagnostics.
+_TASK_OUTPUTS = (
+    *(f"M{k}" for k in range(1, 7)),
+    *(f"q_{n}" for n in Q_NAMES),
+    *(f"qd_{n}" for n in Q_NAMES),
+    "disc_alpha",
+    "disc_beta",
+    "cond_wrist",
+)
+
+
+def task_torques_spec() -> ComposedSpec:
+    """The motor torques of a TCP motion (pose, twist, twist rate) and their Jacobian with respect to
+    the points, through the inverse kinematics: the task stays where it is in space, the machine moves.
+
+    The torques' Jacobian is CasADi's reverse mode through both graphs (6 rows); that of q, qd and
+    the diagnostics is taken apart (15 rows): together 43 000 operations against 112 000 in one.
+    """
+    motion_blocks = [
+        ("pose", list(POSE_NAMES)),
+        ("twist", [f"v_{a}" for a in XYZ] + [f"omega_{a}" for a in XYZ]),
+        ("twist_rate", [f"a_{a}" for a in XYZ] + [f"omegad_{a}" for a in XYZ]),
+        ("drive", list(DRIVE_PARAMETER_NAMES)),
+        ("friction", list(FRICTION_PARAMETER_NAMES)),
+        *[(block, list(names)) for block, names in MODEL_BLOCKS],
+    ]
+
+    def compose(parts: dict[str, ca.Function]) -> tuple[list[ca.SX], ca.SX]:
+        sx = {block: ca.SX.sym(block, len(names)) for block, names in motion_blocks}
+        model = [sx[block] for block, _ in MODEL_BLOCKS]
+        ik = parts["inverse_kinematics_motion"](sx["pose"], sx["twist"], sx["twist_rate"], *model)
+        q, qd, qdd = ik[0:6], ik[6:12], ik[12:18]
+        torque = parts["motor_torques"](q, qd, qdd, sx["drive"], sx["friction"], *model)
+        rest = ca.vertcat(q, qd, ik[18:21])
+        d_torque = ca.densify(ca.jacobian(torque, sx["points"]))
+        d_rest = ca.densify(ca.jacobian(rest, sx["points"]))
+        out = ca.vertcat(torque, rest, ca.reshape(d_torque.T, -1, 1), ca.reshape(d_rest.T, -1, 1))
+        return [sx[block] for block, _ in motion_blocks], out
+
+    names = list(_TASK_OUTPUTS) + [f"d{o}_d{p}" for o in _TASK_OUTPUTS for p in POINT_PARAMETER_NAMES]
+    return ComposedSpec(
+        "task_torques_jacobian_points",
+        "TCP pose, twist and its rate (world axes) -> motor torques (N m), q, qd, reach and conditioning, and "
+        "their Jacobian with respect to the points through the inverse kinematics (the task fixed in space)",
+        ("inverse_kinematics_motion", "motor_torques"),
+        motion_blocks,
+        names,
+        compose,
+    )

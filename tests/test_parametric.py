@@ -270,3 +270,46 @@ def test_the_dynamics_command_with_parametric_matches_the_baked_code(compiled_ge
     _close(tables["parametric"], tables["baked"], 1e-12, "dynamics --parametric")
     reference = Machine.load().motor_torques(q, qd, qdd, check=False)
     assert not np.allclose(tables["baked"], reference)  # another machine indeed
+
+
+def _tcp_motion(machine: Machine, n: int, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A TCP motion (pose, twist, twist rate) from random joint states, by the baked body motion."""
+    q, qd, qdd = _states(machine, n, seed)
+    poses = machine.direct_kinematics(q)
+    motion = machine.body_motion(q, qd, qdd)
+    pose = np.column_stack([poses[name] for name in POSE_NAMES])
+    twist = np.column_stack([motion[f"payload.{k}_{a}"] for k in ("v", "omega") for a in "xyz"])
+    rate = np.column_stack([motion[f"payload.{k}_{a}"] for k in ("a", "omegad") for a in "xyz"])
+    return pose, twist, rate
+
+
+def test_the_task_point_jacobian_equals_central_differences(machine: Machine, parametric: Machine) -> None:
+    """A TCP motion fixed in space: the torques through the inverse kinematics and their derivative with
+    respect to every point coordinate, against the parametric inverse kinematics and torques re-run."""
+    pose, twist, rate = _tcp_motion(machine, 60, seed=61)
+    options = DynamicsOptions(payload_kg=5.0, friction=Friction.smooth(2.0))
+    task = parametric.task_torque_point_jacobians(pose, twist, rate, options)
+
+    def through_ik(m: Machine) -> tuple[np.ndarray, ...]:
+        ik = m.inverse_kinematics_motion(pose, twist, rate, check=False)
+        q, qd, qdd = (np.column_stack([ik[f"{p}_{n}"] for n in Q_NAMES]) for p in ("q", "qd", "qdd"))
+        torque = m.motor_torques(q, qd, qdd, options, check=False)
+        return torque, q, qd, np.column_stack([ik[n] for n in ("disc_alpha", "disc_beta", "cond_wrist")])
+
+    for got, expected in zip((task["torque"], task["q"], task["qd"], task["diagnostics"]), through_ik(parametric)):
+        _close(got, expected, 1e-12, "values")
+    points = parametric.model_inputs["points"]
+    step = 1e-6
+    worst = {}
+    for j, name in enumerate(POINT_PARAMETER_NAMES):
+        shifted = []
+        for sign in (1.0, -1.0):
+            moved = copy.copy(parametric)
+            moved.model_inputs = {**parametric.model_inputs, "points": points + sign * step * np.eye(points.size)[j]}
+            shifted.append(through_ik(moved))
+        for key, plus, minus in zip(("d_torque", "d_q", "d_qd", "d_diagnostics"), *shifted, strict=True):
+            central = (plus - minus) / (2 * step)
+            scale = max(np.abs(task[key]).max(), 1.0)
+            worst[(key, name)] = np.abs(task[key][:, :, j] - central).max() / scale
+    assert max(worst.values()) <= 1e-6, max(worst.items(), key=lambda item: item[1])
+    assert np.abs(task["d_torque"]).max() > 10.0  # the points do move the torques

@@ -380,6 +380,42 @@ class Machine(ForwardDynamics):
         array = self._dynamics("motor_torques_jacobian_points", q, qd, qdd, options, check, check_ranges, threads).array
         return {"torque": array[:, :6], "points": array[:, 6:].reshape(-1, 6, len(POINT_PARAMETER_NAMES))}
 
+    def task_torque_point_jacobians(
+        self,
+        pose: np.ndarray,
+        twist: np.ndarray,
+        twist_rate: np.ndarray,
+        options: DynamicsOptions | None = None,
+        *,
+        threads: int | None = None,
+    ) -> dict[str, np.ndarray]:
+        """For a TCP motion fixed in space (pose (N, 12), twist (v, omega) and its rate, world axes): the
+        motor torques "torque" (N, 6), "q" and "qd" (N, 6), "diagnostics" (N, 3: disc_alpha, disc_beta,
+        cond_wrist), and each one's Jacobian with respect to the points through the inverse
+        kinematics, "d_torque", "d_q", "d_qd" (N, 6, 24), "d_diagnostics" (N, 3, 24) (parametric code only).
+        The samples are not checked: the caller has checked the motion (e.g. sized it)."""
+        if not self.parametric:
+            raise ValueError("the task's point Jacobian needs the parametric code (Machine.load(..., parametric=True))")
+        pose = _as_samples(pose, 12, "pose")
+        twist = _as_samples(twist, 6, "twist")
+        twist_rate = _as_samples(twist_rate, 6, "twist_rate")
+        drive_block, friction_block = (options or DynamicsOptions()).input_blocks(self.model, pose.shape[0])
+        array = self._evaluate(
+            "task_torques_jacobian_points", pose, twist, twist_rate, drive_block, friction_block, threads=threads
+        ).array
+        width = len(POINT_PARAMETER_NAMES)
+        jacobian = array[:, 21:].reshape(-1, 21, width)
+        return {
+            "torque": array[:, :6],
+            "q": array[:, 6:12],
+            "qd": array[:, 12:18],
+            "diagnostics": array[:, 18:21],
+            "d_torque": jacobian[:, :6],
+            "d_q": jacobian[:, 6:12],
+            "d_qd": jacobian[:, 12:18],
+            "d_diagnostics": jacobian[:, 18:21],
+        }
+
     def for_model(self, model: Model) -> Machine:
         """The same parametric code evaluating another model of the architecture (no compile)."""
         if not self.parametric:
