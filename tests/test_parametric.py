@@ -296,7 +296,8 @@ def test_the_task_point_jacobian_equals_central_differences(machine: Machine, pa
         torque = m.motor_torques(q, qd, qdd, options, check=False)
         return torque, q, qd, np.column_stack([ik[n] for n in ("disc_alpha", "disc_beta", "cond_wrist")])
 
-    for got, expected in zip((task["torque"], task["q"], task["qd"], task["diagnostics"]), through_ik(parametric)):
+    values = (task["torque"], task["q"], task["qd"], task["diagnostics"])
+    for got, expected in zip(values, through_ik(parametric), strict=True):
         _close(got, expected, 1e-12, "values")
     points = parametric.model_inputs["points"]
     step = 1e-6
