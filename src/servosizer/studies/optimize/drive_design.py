@@ -24,15 +24,13 @@ from servosizer.model.names import DRIVE_PARAMETER_NAMES
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.sizing.catalog import Motor
-from servosizer.sizing.motor_checks import rms, time_average
 
 from .nlp import KernelFunction, solve_nlp
+from .utilisation import motor_terms
 
 #: Commercial ball-screw leads (m) and gear ratios of a wrist drive's first stage.
 AVAILABLE_LEADS_M = (0.005, 0.010, 0.016, 0.020, 0.025, 0.032, 0.040)
 AVAILABLE_RATIOS = (50.0, 64.0, 80.0, 100.0, 120.0, 160.0, 200.0, 240.0)
-#: Sharpness of the smooth maximum of the peak utilisation over the samples.
-SOFT_MAX_SHARPNESS = 200.0
 LEAD_INDEX = [DRIVE_PARAMETER_NAMES.index(f"lead{k}_m") for k in (1, 2, 3)]
 K_INDEX = [[DRIVE_PARAMETER_NAMES.index(f"K{i}{j}") for j in (1, 2, 3)] for i in (1, 2, 3)]
 
@@ -88,31 +86,12 @@ class DesignProblem:
             # w_w = diag(1/c) K^-1 qd_w: d w_j / d c_j = -w_j / c_j
             for j in range(3):
                 d_speed[:, 3 + j, 3 + j] = -speed[:, 3 + j] / p[3 + j]
-            t = task.t
-            duration = float(t[-1] - t[0])
-            for i, motor in enumerate(self.motors):
-                tau, w = torque[:, i], speed[:, i]
-                dtau, dw = d_torque[:, i, :], d_speed[:, i, :]
-                absw = np.abs(w)
-                sign_w = np.sign(w)
-                # RMS utilisation over S1 at the mean speed
-                tau_rms = rms(t, tau)
-                d_rms = np.trapezoid(tau[:, None] * dtau, t, axis=0) / duration / max(tau_rms, 1e-300)
-                mean = time_average(t, absw)
-                d_mean = np.trapezoid(sign_w[:, None] * dw, t, axis=0) / duration
-                s1 = float(motor.continuous_torque_at(np.array([mean]))[0])
-                d_s1 = float(motor.continuous_curve.slope_at(np.array([mean]))[0]) * d_mean
-                objective += tau_rms / s1 / n_tasks
-                d_objective += (d_rms / s1 - tau_rms * d_s1 / s1**2) / n_tasks
-                # peak utilisation per sample, smoothly maximised
-                peak = np.maximum(motor.peak_torque_at(w), 1e-9)  # beyond max speed: the speed check binds
-                d_peak = motor.peak_curve.slope_at(w)[:, None] * sign_w[:, None] * dw
-                u = np.abs(tau) / peak
-                du = (np.sign(tau)[:, None] * dtau - u[:, None] * d_peak) / peak[:, None]
-                peak_terms[i].append(_soft_max(u, du))
-                # speed utilisation: exact max (the speed is monotone in p)
-                k = int(np.argmax(absw))
-                speed_terms[i].append((absw[k] / motor.max_speed_rad_s, sign_w[k] * dw[k] / motor.max_speed_rad_s))
+            terms = motor_terms(task.t, torque, d_torque, speed, d_speed, self.motors)
+            objective += float(terms.rms.sum()) / n_tasks
+            d_objective += terms.d_rms.sum(axis=0) / n_tasks
+            for i in range(6):
+                peak_terms[i].append((terms.peak[i], terms.d_peak[i]))
+                speed_terms[i].append((terms.speed[i], terms.d_speed[i]))
         out = np.empty(13)
         jac_out = np.zeros((13, 6))
         out[0], jac_out[0] = objective, d_objective
@@ -122,15 +101,6 @@ class DesignProblem:
             value, grad = max(speed_terms[i], key=lambda pair: pair[0])
             out[7 + i], jac_out[7 + i] = value / self.margin - 1.0, grad / self.margin
         return out, (jac_out if derivatives else None)
-
-
-def _soft_max(u: np.ndarray, du: np.ndarray) -> tuple[float, np.ndarray]:
-    """A smooth upper bound of max(u) (log-sum-exp) and its gradient."""
-    top = float(np.max(u))
-    weights = np.exp(SOFT_MAX_SHARPNESS * (u - top))
-    total = float(np.sum(weights))
-    value = top + math.log(total) / SOFT_MAX_SHARPNESS
-    return value, (weights[:, None] * du).sum(axis=0) / total
 
 
 def design_function(problem: DesignProblem) -> KernelFunction:
