@@ -53,6 +53,15 @@ def load_machine(model_path: str | None, code_dir: str | None) -> Machine:
     return Machine.load(model_path, code_dir, parametric=parametric)
 
 
+def model_source_text(model_path: str | None) -> str:
+    """The model file's text (the shipped reference's without a path)."""
+    if model_path is None:
+        from importlib import resources
+
+        return resources.files("servosizer.data").joinpath("reference.toml").read_text()
+    return Path(model_path).read_text()
+
+
 def motor_names(motors: str | None) -> list[str] | None:
     """``--motors M1,...,M6`` as a list of names (None: let the sizing choose)."""
     return None if motors is None else [name.strip() for name in motors.split(",")]

@@ -8,16 +8,18 @@ import click
 from rich.console import Console
 from rich.table import Table as RichTable
 
+from servosizer.io.toml_input import read_toml
 from servosizer.motion.path import first_linear_move
 from servosizer.report.bundle import optimization_files, simulation_files
 from servosizer.runtime import Friction
 from servosizer.sizing.selection import study_motors
+from servosizer.studies.optimize.geometry import DEFAULT_FREE, FREE_COORDINATES, GeometryError, geometry_study
 from servosizer.studies.optimize.studies import design_study, timing_study
 from servosizer.studies.optimize.timing import OptimizationError
 from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.simulate import IntegratorSettings, SimulationError, simulate
 
-from .common import Study, motor_names, run_study
+from .common import Study, model_source_text, motor_names, run_study
 from .options import (
     POSITIVE,
     FiniteNumber,
@@ -130,7 +132,28 @@ def simulate_command(
     "Task file (default: the reference task). The timing study takes the first task's first "
     "linear move; the drive design uses every task."
 )
-@click.option("--study", type=click.Choice(["both", "timing", "drives"]), default="both", show_default=True)
+@click.option(
+    "--study",
+    type=click.Choice(["both", "timing", "drives", "geometry"]),
+    default="both",
+    show_default=True,
+    help="both: timing and drives; geometry: the pivot points (writes model.toml).",
+)
+@click.option(
+    "--free",
+    default=",".join(DEFAULT_FREE),
+    show_default=True,
+    help="The geometry study's free points, of "
+    + ", ".join(FREE_COORDINATES)
+    + " (P: the outrigger's spherical joint).",
+)
+@click.option(
+    "--bounds",
+    "bounds_path",
+    type=click.Path(exists=True, dir_okay=False),
+    default=None,
+    help="TOML file with a [bounds] table: a point or coordinate -> half width or [low, high] (m); default ±0.05 m.",
+)
 @catalog_option()
 @motors_option()
 @click.option(
@@ -154,6 +177,8 @@ def optimize(
     code_dir: str | None,
     task_path: str | None,
     study: str,
+    free: str,
+    bounds_path: str | None,
     catalog_path: str | None,
     motors: str | None,
     intervals: int,
@@ -183,11 +208,29 @@ def optimize(
         if study in ("both", "drives"):
             inputs.say("drive design: leads and wrist ratios")
             design = design_study(machine, tasks, inputs.catalog, chosen, drive)
+        geometry = None
+        if study == "geometry":
+            inputs.say("geometry design: the pivot points (IPOPT, then a random search of the same budget)")
+            bounds = read_toml(bounds_path, GeometryError, "bounds file").get("bounds", {}) if bounds_path else None
+            names = [name.strip() for name in free.split(",") if name.strip()]
+            geometry = geometry_study(
+                machine,
+                inputs.task_file,
+                tasks,
+                inputs.catalog,
+                chosen,
+                drive,
+                names,
+                bounds,
+                model_source_text(model_path),
+                margin=margin,
+            )
         inputs.say("drawing figures")
-        return optimization_files(timing, design, machine, inputs.sources(motors_from), drive)
+        return optimization_files(timing, design, machine, inputs.sources(motors_from), drive, geometry)
 
     inputs = (model_path, code_dir, task_path, catalog_path, out_dir)
-    target, summary = run_study(*inputs, body, max_samples=max_samples, command="optimize", errors=(OptimizationError,))
+    errors = (OptimizationError, GeometryError)
+    target, summary = run_study(*inputs, body, max_samples=max_samples, command="optimize", errors=errors)
     out = Console()
     if summary["timing"]:
         t = summary["timing"]
@@ -207,5 +250,19 @@ def optimize(
             f"{', '.join(f'{v:g}' for v in d['snapped']['design']['leads_mm'])} mm, wrist ratios "
             f"{', '.join(f'{v:.0f}' for v in d['snapped']['design']['wrist_first_stage_ratios'])}); motors "
             f"{', '.join(d['motors_before'])} -> {', '.join(str(m) for m in d['motors_after_with_snapped_design'])}"
+        )
+    if summary.get("geometry"):
+        g = summary["geometry"]
+        power = g["total_rated_power_w"]
+        out.print(
+            f"[bold]geometry[/] ({', '.join(g['free'])} free): summed RMS utilisation {g['start']['objective']:.3f} -> "
+            f"{g['optimum']['objective']:.3f} ({100 * g['improvement']:.1f} % lower; random search of "
+            f"{g['random_search']['budget']}: {g['random_search']['best_objective']}); total rated power "
+            f"{power['start']} W -> {power['optimum']} W after re-selection; "
+            f"binding: {', '.join(g['binding']) or 'none'}"
+        )
+        out.print(
+            f"the optimised model: {target / 'model.toml'}; its own code: servosizer generate --model "
+            f"{target / 'model.toml'}"
         )
     out.print(f"report: {target / 'report.html'} (summary.json, figures/ beside it)")

@@ -91,13 +91,14 @@ def simulation_files(
 
 
 def optimization_files(
-    timing, design, machine: Machine, sources: dict[str, str], drive: DriveParameters
+    timing, design, machine: Machine, sources: dict[str, str], drive: DriveParameters, geometry=None
 ) -> tuple[dict[str, bytes], dict[str, Any]]:
-    """The optimisation report: HTML, figures and summary.json (either study may be None)."""
+    """The optimisation report: HTML, figures and summary.json (any study may be None); the geometry
+    study's optimised model as model.toml, the timing study's optima as motions/."""
     from servosizer import __version__
     from servosizer.studies.optimize.motions import motion_files
 
-    from .optimization_figures import design_figure, speed_profile_figure, torque_speed_comparison
+    from .optimization_figures import design_figure, geometry_figure, speed_profile_figure, torque_speed_comparison
 
     pictures: dict[str, Any] = {}
     if timing is not None:
@@ -106,6 +107,8 @@ def optimization_files(
             pictures[f"torque_speed_M{axis + 1}"] = lambda axis=axis: torque_speed_comparison(timing, axis)
     if design is not None:
         pictures["design"] = lambda: design_figure(design)
+    if geometry is not None:
+        pictures["geometry"] = lambda: geometry_figure(geometry)
     figures_png = _render_figures(pictures, None)
     motions, motion_record = motion_files(timing) if timing is not None else ({}, None)
     summary = {
@@ -117,8 +120,11 @@ def optimization_files(
         "timing": timing.record() if timing is not None else None,
         "drives": design.record() if design is not None else None,
         "motions": motion_record,
+        "geometry": geometry.record() if geometry is not None else None,
     }
     files = {f"figures/{name}.png": data for name, data in figures_png.items()} | motions
+    if geometry is not None:
+        files["model.toml"] = geometry.model_text.encode()
     files["report.html"] = render("optimization.html.j2", figures_png, summary=summary).encode()
     files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False, default=_plain) + "\n").encode()
     return files, summary

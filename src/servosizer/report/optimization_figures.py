@@ -10,8 +10,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
+from servosizer.studies.optimize.geometry import GeometryStudy
 from servosizer.studies.optimize.studies import DesignStudy, TimingStudy
 
+from .drawing import skeleton
 from .figures import draw_envelope, time_step_for_labels
 
 STYLES = {
@@ -107,3 +109,60 @@ def design_figure(study: DesignStudy) -> Figure:
     ax.set_title("utilisation of the given motors: starting drive design against the snapped optimum", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def geometry_figure(study: GeometryStudy) -> Figure:
+    """The machine at the task's start with the start and the optimised points, and each motor's RMS
+    and peak utilisation before and after."""
+    problem = study.result.problem
+    start = problem.machine
+    optimum = start.for_model(study.model)
+    fig = plt.figure(figsize=(15, 5.6))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    task = problem.tasks[0]
+    path = task.pose[:, :3]
+    ax.plot(*path.T, color="tab:green", lw=1.2, ls="--", label="TCP path (fixed in space)")
+    everything = [path]
+    for machine, colour, width, label in ((start, "0.7", 4.0, "start"), (optimum, "tab:blue", 1.6, "optimum")):
+        ik = machine.inverse_kinematics(task.pose[:1], check=False)
+        lines = skeleton(machine, np.array([ik[n][0] for n in ("s1", "s2", "s3", "th4", "th5", "th6")]))
+        for k, line in enumerate(lines.values()):
+            ax.plot(*np.asarray(line).T, color=colour, lw=width, label=label if k == 0 else None)
+            everything.append(np.asarray(line))
+    stacked = np.vstack(everything)
+    centre = 0.5 * (stacked.max(axis=0) + stacked.min(axis=0))
+    half = 0.5 * (stacked.max(axis=0) - stacked.min(axis=0)).max() * 1.05
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(max(0.0, centre[2] - half), max(0.0, centre[2] - half) + 2 * half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=22, azim=-62)
+    for axis_label, setter in (("x [m]", ax.set_xlabel), ("y [m]", ax.set_ylabel), ("z [m]", ax.set_zlabel)):
+        setter(axis_label, fontsize=8)
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(f"the machine at the start of {task.name!r}: start (grey) and optimised points", fontsize=10)
+    bars = fig.add_subplot(1, 2, 2)
+    x = np.arange(6)
+    record = study.record()
+    for offset, (name, colour) in enumerate((("start", "0.6"), ("optimum", "tab:blue"))):
+        values = record[name]
+        peak = [100 * study.result.problem.margin * (values[f"peak_M{k + 1}"] + 1.0) for k in range(6)]
+        rms = _rms_utilisation(study, name)
+        bars.bar(x + (offset - 0.5) * 0.38, rms, 0.36, color=colour, label=f"RMS, {name}")
+        bars.plot(x + (offset - 0.5) * 0.38, peak, "v", color="k" if offset else "0.4", ms=7, label=f"peak, {name}")
+    bars.set_xticks(x, [f"M{k + 1}" for k in range(6)])
+    bars.set_ylabel("utilisation [%]")
+    bars.axhline(100, color="tab:red", lw=0.8)
+    bars.grid(True, axis="y", alpha=0.3)
+    bars.legend(fontsize=8, ncol=2)
+    improvement = 100 * record["improvement"]
+    bars.set_title(f"the given motors' utilisation (summed RMS: {improvement:.1f} % lower)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def _rms_utilisation(study: GeometryStudy, which: str) -> list[float]:
+    """Per motor, the RMS utilisation (%), mean over the tasks, at the start or the optimum."""
+    problem = study.result.problem
+    x = np.zeros(problem.size) if which == "start" else study.result.x
+    return list(100 * problem.rms_utilisation(x))
