@@ -328,6 +328,7 @@ _TASK_OUTPUTS = (
 def task_torques_spec() -> ComposedSpec:
     """The motor torques of a TCP motion (pose, twist, twist rate) and their Jacobian with respect to
     the points, through the inverse kinematics: the task stays where it is in space, the machine moves.
+    The actuator accelerations come along (not differentiated) for a caller that re-evaluates.
 
     The torques' Jacobian is CasADi's reverse mode through both graphs (6 rows); that of q, qd and
     the diagnostics is taken apart (15 rows): together 43 000 operations against 112 000 in one.
@@ -350,10 +351,14 @@ def task_torques_spec() -> ComposedSpec:
         rest = ca.vertcat(q, qd, ik[18:21])
         d_torque = ca.densify(ca.jacobian(torque, sx["points"]))
         d_rest = ca.densify(ca.jacobian(rest, sx["points"]))
-        out = ca.vertcat(torque, rest, ca.reshape(d_torque.T, -1, 1), ca.reshape(d_rest.T, -1, 1))
+        out = ca.vertcat(torque, rest, qdd, ca.reshape(d_torque.T, -1, 1), ca.reshape(d_rest.T, -1, 1))
         return [sx[block] for block, _ in motion_blocks], out
 
-    names = list(_TASK_OUTPUTS) + [f"d{o}_d{p}" for o in _TASK_OUTPUTS for p in POINT_PARAMETER_NAMES]
+    names = [
+        *_TASK_OUTPUTS,
+        *(f"qdd_{n}" for n in Q_NAMES),
+        *(f"d{o}_d{p}" for o in _TASK_OUTPUTS for p in POINT_PARAMETER_NAMES),
+    ]
     return ComposedSpec(
         "task_torques_jacobian_points",
         "TCP pose, twist and its rate (world axes) -> motor torques (N m), q, qd, reach and conditioning, and "

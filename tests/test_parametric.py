@@ -294,9 +294,9 @@ def test_the_task_point_jacobian_equals_central_differences(machine: Machine, pa
         ik = m.inverse_kinematics_motion(pose, twist, rate, check=False)
         q, qd, qdd = (np.column_stack([ik[f"{p}_{n}"] for n in Q_NAMES]) for p in ("q", "qd", "qdd"))
         torque = m.motor_torques(q, qd, qdd, options, check=False)
-        return torque, q, qd, np.column_stack([ik[n] for n in ("disc_alpha", "disc_beta", "cond_wrist")])
+        return torque, q, qd, np.column_stack([ik[n] for n in ("disc_alpha", "disc_beta", "cond_wrist")]), qdd
 
-    values = (task["torque"], task["q"], task["qd"], task["diagnostics"])
+    values = (task["torque"], task["q"], task["qd"], task["diagnostics"], task["qdd"])
     for got, expected in zip(values, through_ik(parametric), strict=True):
         _close(got, expected, 1e-12, "values")
     points = parametric.model_inputs["points"]
@@ -308,7 +308,9 @@ def test_the_task_point_jacobian_equals_central_differences(machine: Machine, pa
             moved = copy.copy(parametric)
             moved.model_inputs = {**parametric.model_inputs, "points": points + sign * step * np.eye(points.size)[j]}
             shifted.append(through_ik(moved))
-        for key, plus, minus in zip(("d_torque", "d_q", "d_qd", "d_diagnostics"), *shifted, strict=True):
+        for key, plus, minus in zip(
+            ("d_torque", "d_q", "d_qd", "d_diagnostics"), *(v[:4] for v in shifted), strict=True
+        ):
             central = (plus - minus) / (2 * step)
             scale = max(np.abs(task[key]).max(), 1.0)
             worst[(key, name)] = np.abs(task[key][:, :, j] - central).max() / scale

@@ -32,7 +32,7 @@ SS_EXPORT int ss_task_torques_jacobian_points_scalar(const double* const* in, co
   double arg5[24];
   double arg6[81];
   double arg7[7];
-  double res0[525];
+  double res0[531];
   const double* arg[8] = {arg0, arg1, arg2, arg3, arg4, arg5, arg6, arg7};
   double* res[1] = {res0};
   long long iw[1];
@@ -42,7 +42,7 @@ SS_EXPORT int ss_task_torques_jacobian_points_scalar(const double* const* in, co
   for (int b = 0; b < 8; ++b) gather_in |= in_sample_stride[b] != 1;
   double* buffer = 0;
   if (gather_in || gather_out) {
-    buffer = (double*)malloc(sizeof(double) * SS_BLOCK * (166 + 525));
+    buffer = (double*)malloc(sizeof(double) * SS_BLOCK * (166 + 531));
     if (!buffer) return 1;
   }
   for (long start = 0; start < n; start += (gather_in || gather_out) ? SS_BLOCK : n) {
@@ -86,13 +86,13 @@ SS_EXPORT int ss_task_torques_jacobian_points_scalar(const double* const* in, co
         for (long j = 0; j < 81; ++j) arg6[j] = xb[6][j*ldx[6]+i];
         for (long j = 0; j < 7; ++j) arg7[j] = xb[7][j*ldx[7]+i];
         task_torques_jacobian_points(arg, res, iw, w, 0);
-        for (long j = 0; j < 525; ++j) yb[j*ldy+i] = res0[j];
+        for (long j = 0; j < 531; ++j) yb[j*ldy+i] = res0[j];
       }
     }
     if (gather_out) {
       double* dst = out + start * out_sample_stride;
       for (long i = 0; i < m; ++i)
-        for (long j = 0; j < 525; ++j) dst[i * out_sample_stride + j * out_elem_stride] = yb[j * SS_BLOCK + i];
+        for (long j = 0; j < 531; ++j) dst[i * out_sample_stride + j * out_elem_stride] = yb[j * SS_BLOCK + i];
     }
   }
   free(buffer);

@@ -147,8 +147,8 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
         clock += float(motion.t[-1])
         q = motion.q[-1]
     payload_kg = np.concatenate([np.full(s.stop - s.first, s.payload_kg) for s in segments])
-    qd = _snap_to_rest(np.concatenate([p.qd for p in pieces]))
-    qdd = _snap_to_rest(np.concatenate([p.qdd for p in pieces]))
+    qd = snap_to_rest(np.concatenate([p.qd for p in pieces]))
+    qdd = snap_to_rest(np.concatenate([p.qdd for p in pieces]))
     result = TaskMotion(
         name=spec.name,
         description=spec.description,
@@ -177,7 +177,7 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
 REST_TOLERANCE = 1e-10
 
 
-def _snap_to_rest(rates: np.ndarray) -> np.ndarray:
+def snap_to_rest(rates: np.ndarray) -> np.ndarray:
     """Set rates that are rounding noise to exactly 0: the friction rule takes the sign of a speed,
     and a coordinate that does not move (theta4 along the reference line: 1e-14 rad/s) is at rest."""
     return np.where(np.abs(rates) < REST_TOLERANCE, 0.0, rates)

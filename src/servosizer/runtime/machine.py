@@ -391,7 +391,7 @@ class Machine(ForwardDynamics):
     ) -> dict[str, np.ndarray]:
         """For a TCP motion fixed in space (pose (N, 12), twist (v, omega) and its rate, world axes): the
         motor torques "torque" (N, 6), "q" and "qd" (N, 6), "diagnostics" (N, 3: disc_alpha, disc_beta,
-        cond_wrist), and each one's Jacobian with respect to the points through the inverse
+        cond_wrist), "qdd" (N, 6), and the Jacobian of each but qdd with respect to the points through the inverse
         kinematics, "d_torque", "d_q", "d_qd" (N, 6, 24), "d_diagnostics" (N, 3, 24) (parametric code only).
         The samples are not checked: the caller has checked the motion (e.g. sized it)."""
         if not self.parametric:
@@ -404,12 +404,13 @@ class Machine(ForwardDynamics):
             "task_torques_jacobian_points", pose, twist, twist_rate, drive_block, friction_block, threads=threads
         ).array
         width = len(POINT_PARAMETER_NAMES)
-        jacobian = array[:, 21:].reshape(-1, 21, width)
+        jacobian = array[:, 27:].reshape(-1, 21, width)
         return {
             "torque": array[:, :6],
             "q": array[:, 6:12],
             "qd": array[:, 12:18],
             "diagnostics": array[:, 18:21],
+            "qdd": array[:, 21:27],
             "d_torque": jacobian[:, :6],
             "d_q": jacobian[:, 6:12],
             "d_qd": jacobian[:, 12:18],

@@ -31,7 +31,7 @@ from servosizer.model import Model, ModelError, parse_model
 from servosizer.model.names import MOTOR_NAMES, POSE_NAMES, Q_NAMES
 from servosizer.model.parameters import POINT_FIELDS, POINT_PARAMETER_NAMES, home_branches
 from servosizer.motion.task_file import TaskFile
-from servosizer.motion.task_motion import TaskMotion, task_motions
+from servosizer.motion.task_motion import TaskMotion, snap_to_rest, task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.runtime.library import load_parametric_library
 from servosizer.sizing.catalog import Catalog, Motor
@@ -198,9 +198,13 @@ class GeometryProblem:
             options = DynamicsOptions(drive=self.drive, payload_kg=task.payload_kg)
             values = machine.task_torque_point_jacobians(task.pose, task.twist, task.twist_rate, options)
             d_torque = values["d_torque"] @ d
-            speed = self.drive.motor_rates(values["qd"])
+            # the values as the sizing has them: rates that are rounding noise at rest (1e-17 rad/s) are 0,
+            # so that the friction rule sees a drive at rest as at rest (its derivative is 0 either way)
+            qd, qdd = snap_to_rest(values["qd"]), snap_to_rest(values["qdd"])
+            torque = machine.motor_torques(values["q"], qd, qdd, options, check=False, check_ranges=False)
+            speed = self.drive.motor_rates(qd)
             d_speed = np.einsum("ij,njk->nik", self.motor_from_actuator, values["d_qd"] @ d)  # w = G^-1 qd
-            terms = motor_terms(task.t, values["torque"], d_torque, speed, d_speed, self.motors)
+            terms = motor_terms(task.t, torque, d_torque, speed, d_speed, self.motors)
             rms_by_motor += terms.rms / n_tasks
             objective += float(terms.rms.sum()) / n_tasks
             d_objective += terms.d_rms.sum(axis=0) / n_tasks
