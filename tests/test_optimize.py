@@ -47,12 +47,30 @@ def timing(machine, tasks, motors):
 
 
 def test_every_optimum_passes_the_sizing_checks_on_a_dense_resample(timing):
-    for key in ("triangular", "trapezoidal", "time_optimal"):
+    for key in ("triangular", "trapezoidal", "time_optimal", "time_optimal_unlimited_jerk"):
         check = timing.verification[key]
         assert check.passed, (key, check.utilisation)
         assert check.samples > 1000  # 2 kHz over about a second
-        # and it is at a limit: a faster motion would break one
-        assert check.worst > 0.95, (key, check.worst)
+        # and it is at a limit: a faster motion would break one (the jerk-limited one: a motor or its jerk)
+        at_jerk_limit = key == "time_optimal" and timing.record()["time_optimal"]["peak_path_jerk_m_s3"] > 0.999 * (
+            timing.executable.max_jerk_m_s3
+        )
+        assert check.worst > 0.95 or at_jerk_limit, (key, check.worst)
+
+
+def test_the_time_optimal_motion_is_executable(timing):
+    """Its path acceleration is continuous with the jerk within the bound on the 2 kHz resample, it meets
+    the sizing checks there, and the bound costs time against the unlimited optimum."""
+    from servosizer.studies.optimize.motions import path_acceleration
+
+    motion = timing.executable
+    t, acceleration = path_acceleration(timing.problem, motion, 2000.0)
+    jerk = np.abs(np.diff(acceleration) / np.diff(t))
+    assert jerk.max() <= motion.max_jerk_m_s3 * (1 + 1e-6)
+    assert abs(acceleration[0]) < 1e-9 and abs(acceleration[-1]) < 1e-9  # from rest to rest, no step
+    assert timing.verification["time_optimal"].passed
+    assert motion.duration_s > timing.optimal.duration_s
+    assert motion.solver["success"]
 
 
 def test_profile_optimum_beats_the_grid_search(timing):
@@ -65,7 +83,7 @@ def test_profile_optimum_beats_the_grid_search(timing):
 def test_time_optimal_is_faster_than_the_best_profile(timing):
     gain = 1.0 - timing.optimal.duration_s / timing.best_profile.duration_s
     assert gain > 0.05
-    assert timing.record()["time_optimal_gain_over_best_profile"] == pytest.approx(gain)
+    assert timing.record()["unlimited_jerk_gain_over_best_profile"] == pytest.approx(gain)
     assert timing.optimal.solver["success"]
 
 
@@ -101,7 +119,9 @@ def test_optimize_command(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     timing = summary["timing"]
     assert timing["time_optimal"]["verified"] and timing["trapezoidal"]["verified"]
-    assert timing["time_optimal"]["duration_s"] < timing["trapezoidal"]["duration_s"]
+    assert timing["time_optimal_unlimited_jerk"]["duration_s"] < timing["trapezoidal"]["duration_s"]
+    assert timing["time_optimal"]["duration_s"] > timing["time_optimal_unlimited_jerk"]["duration_s"]
+    assert timing["time_optimal"]["peak_path_jerk_m_s3"] <= 100.0 * (1 + 1e-6)  # the default bound
     assert all(timing[k]["solver"]["wall_time_s"] > 0 for k in ("triangular", "trapezoidal", "time_optimal"))
     assert summary["drives"]["solver"]["wall_time_s"] > 0
     assert set(summary["drive"]) == {"lead_m", "wrist_reduction", "shaft_inertia_kg_m2", "friction_torque_nm"}

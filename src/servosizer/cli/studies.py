@@ -14,6 +14,7 @@ from servosizer.report.bundle import optimization_files, simulation_files
 from servosizer.runtime import Friction
 from servosizer.sizing.selection import study_motors
 from servosizer.studies.optimize.geometry import DEFAULT_FREE, FREE_COORDINATES, GeometryError, geometry_study
+from servosizer.studies.optimize.jerk_limited import DEFAULT_MAX_JERK_M_S3
 from servosizer.studies.optimize.studies import design_study, timing_study
 from servosizer.studies.optimize.timing import OptimizationError
 from servosizer.studies.simulation.controllers import Gains
@@ -140,6 +141,13 @@ def simulate_command(
     help="both: timing and drives; geometry: the pivot points (writes model.toml).",
 )
 @click.option(
+    "--max-jerk",
+    "max_jerk",
+    type=FiniteNumber(above=0.0),
+    default=None,
+    help="Path jerk bound of the time-optimal motion (m/s³); default: the move's jerk_m_s3, else 100.",
+)
+@click.option(
     "--free",
     default=",".join(DEFAULT_FREE),
     show_default=True,
@@ -177,6 +185,7 @@ def optimize(
     code_dir: str | None,
     task_path: str | None,
     study: str,
+    max_jerk: float | None,
     free: str,
     bounds_path: str | None,
     catalog_path: str | None,
@@ -202,8 +211,17 @@ def optimize(
             path, move = found
             inputs.say("timing: fastest triangle, trapezoid, time-optimal, grid search")
             given = (move.acceleration_m_s2, move.speed_m_s)
+            jerk = max_jerk or move.jerk_m_s3 or DEFAULT_MAX_JERK_M_S3
             timing = timing_study(
-                machine, tasks[0], path, given, chosen, intervals=intervals, margin=margin, drive=drive
+                machine,
+                tasks[0],
+                path,
+                given,
+                chosen,
+                intervals=intervals,
+                margin=margin,
+                drive=drive,
+                max_jerk_m_s3=jerk,
             )
         if study in ("both", "drives"):
             inputs.say("drive design: leads and wrist ratios")
@@ -238,8 +256,10 @@ def optimize(
             f"[bold]timing[/] ({', '.join(t['motors'])}): as given {t['given']['duration_s']:.3f} s, "
             f"fastest triangle {t['triangular']['duration_s']:.3f} s, "
             f"trapezoid {t['trapezoidal']['duration_s']:.3f} s, "
-            f"time-optimal {t['time_optimal']['duration_s']:.3f} s "
-            f"({100 * t['time_optimal_gain_over_best_profile']:.1f} % faster); grid best "
+            f"time-optimal {t['time_optimal']['duration_s']:.3f} s with the path jerk within "
+            f"{t['time_optimal']['max_jerk_m_s3']:g} m/s³ ({100 * t['time_optimal_gain_over_best_profile']:+.1f} % "
+            f"against the best profile; {t['time_optimal_unlimited_jerk']['duration_s']:.3f} s with the acceleration "
+            "stepping at every node); grid best "
             f"{t['grid_search']['best_duration_s']:.3f} s"
         )
     if summary["drives"]:

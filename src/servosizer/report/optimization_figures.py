@@ -20,7 +20,8 @@ STYLES = {
     "given": ("0.45", "--", "as given"),
     "trapezoidal": ("tab:blue", "-", "fastest trapezoid"),
     "triangular": ("tab:green", "-.", "fastest triangle"),
-    "time_optimal": ("tab:red", "-", "time-optimal"),
+    "time_optimal": ("tab:red", "-", "time-optimal, jerk-limited"),
+    "time_optimal_unlimited_jerk": ("tab:orange", ":", "time-optimal, unlimited jerk"),
 }
 
 
@@ -40,7 +41,7 @@ def speed_profile_figure(study: TimingStudy) -> Figure:
         ax.grid(True, alpha=0.3)
     ax_s.legend(fontsize=8)
     fig.suptitle(
-        "speed along the path: the profiles and the time-optimal one (same motors, all checks met)", fontsize=11
+        "speed along the path: the profiles and the time-optimal ones (same motors, all checks met)", fontsize=11
     )
     fig.tight_layout()
     return fig
@@ -86,7 +87,9 @@ def torque_speed_comparison(study: TimingStudy, axis: int) -> Figure:
         )
     axes[0].set_ylabel("motor torque M [N·m]")
     fig.suptitle(
-        f"M{axis + 1} ({motor.name}): as given against time-optimal (numbers: time from the start, s)", fontsize=11
+        f"M{axis + 1} ({motor.name}): as given against time-optimal with the jerk bounded "
+        "(numbers: time from the start, s)",
+        fontsize=11,
     )
     fig.tight_layout()
     return fig

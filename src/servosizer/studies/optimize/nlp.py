@@ -74,6 +74,14 @@ class KernelFunction(_Callback):
         self._jacobian_function = _JacobianFunction(self, name, opts)
         return self._jacobian_function
 
+    # The Jacobian's sparsity, told to CasADi: without it a callback counts as dense, and so would
+    # every constraint row that depends on it.
+    def has_jac_sparsity(self, *args) -> bool:
+        return True
+
+    def get_jac_sparsity(self, *args) -> ca.Sparsity:
+        return self.jacobian_sparsity
+
 
 class _JacobianFunction(_Callback):
     """(x, y nominal) -> dy/dx: the Jacobian CasADi asks a :class:`KernelFunction` for."""

@@ -22,6 +22,8 @@ from servosizer.sizing.motor_checks import rms, time_average
 from servosizer.sizing.selection import select_motors
 
 from .drive_design import DesignProblem, optimise_drives
+from .jerk_limited import DEFAULT_MAX_JERK_M_S3, JerkLimitedResult, jerk_limited_time_optimal
+from .motions import peak_path_jerk
 from .timing import TimingProblem, TimingResult, fastest_profile, time_optimal
 from .verify import GridSearch, grid_search, motion_of, verify
 
@@ -84,7 +86,8 @@ class TimingStudy:
     given: TimingResult
     triangular: TimingResult
     trapezoidal: TimingResult
-    optimal: TimingResult
+    optimal: TimingResult  # the NLP's own: the path acceleration constant per interval (unlimited jerk)
+    executable: JerkLimitedResult  # the time-optimal motion with a continuous acceleration, bounded jerk
     grid: GridSearch
     verification: dict[str, object]
     gradient_error: float
@@ -94,12 +97,14 @@ class TimingStudy:
 
     @property
     def results(self) -> dict[str, TimingResult]:
-        """The timings by key: given, trapezoidal, triangular, time_optimal."""
+        """The timings by key: given, trapezoidal, triangular, time_optimal (jerk-limited: the motion a
+        drive can follow), time_optimal_unlimited_jerk (its acceleration steps at every node)."""
         return {
             "given": self.given,
             "trapezoidal": self.trapezoidal,
             "triangular": self.triangular,
-            "time_optimal": self.optimal,
+            "time_optimal": self.executable,
+            "time_optimal_unlimited_jerk": self.optimal,
         }
 
     @property
@@ -132,8 +137,14 @@ class TimingStudy:
             "given": one(self.given, "given"),
             "triangular": one(self.triangular, "triangular"),
             "trapezoidal": one(self.trapezoidal, "trapezoidal"),
-            "time_optimal": one(self.optimal, "time_optimal"),
-            "time_optimal_gain_over_best_profile": 1.0 - self.optimal.duration_s / best.duration_s,
+            "time_optimal": {
+                **one(self.executable, "time_optimal"),
+                "max_jerk_m_s3": self.executable.max_jerk_m_s3,
+                "peak_path_jerk_m_s3": peak_path_jerk(self.problem, self.executable),
+            },
+            "time_optimal_unlimited_jerk": one(self.optimal, "time_optimal_unlimited_jerk"),
+            "time_optimal_gain_over_best_profile": 1.0 - self.executable.duration_s / best.duration_s,
+            "unlimited_jerk_gain_over_best_profile": 1.0 - self.optimal.duration_s / best.duration_s,
             "grid_search": {
                 "evaluated": self.grid.evaluated,
                 "feasible": self.grid.feasible,
@@ -156,9 +167,11 @@ def timing_study(
     margin: float = 0.97,
     grid_points: int = 12,
     drive: DriveParameters | None = None,
+    max_jerk_m_s3: float = DEFAULT_MAX_JERK_M_S3,
 ) -> TimingStudy:
     """Fastest triangle, trapezoid and time-optimal profile along ``path`` for ``motors`` (on ``drive``:
-    default the model's drives with the motors' rotors)."""
+    default the model's drives with the motors' rotors); the time-optimal motion with the path jerk
+    bounded by ``max_jerk_m_s3`` as well as without a bound."""
     payload = float(task.payload_kg[0])
     drive = drive or drive_for_motors(machine, motors)
     problem = TimingProblem(machine, path, motors, drive, payload, intervals, margin)
@@ -172,6 +185,9 @@ def timing_study(
     best = min(trapezoidal, triangular, key=lambda r: r.duration_s)
     started = time.perf_counter()
     optimal = time_optimal(problem, best)
+    walls["time_optimal_unlimited_jerk"] = time.perf_counter() - started
+    started = time.perf_counter()
+    executable = jerk_limited_time_optimal(problem, max_jerk_m_s3, start=optimal)
     walls["time_optimal"] = time.perf_counter() - started
     acceleration, speed = given
     length = path.length_m
@@ -192,7 +208,8 @@ def timing_study(
         "given": verify(problem, given_result),
         "triangular": verify(problem, triangular),
         "trapezoidal": verify(problem, trapezoidal),
-        "time_optimal": verify(problem, optimal),
+        "time_optimal": verify(problem, executable),
+        "time_optimal_unlimited_jerk": verify(problem, optimal),
     }
     # the callback's Jacobian (compiled Jacobian kernel, chain rule) against central differences,
     # with respect to the free nodes (b_0 = b_N = 0 are fixed by the bounds)
@@ -206,7 +223,9 @@ def timing_study(
         return torque.torques(np.concatenate([[0.0], x, [0.0]])).reshape(-1)
 
     error = gradient_check(interior, b[1:-1], dense)
-    study = TimingStudy(problem, given_result, triangular, trapezoidal, optimal, grid, verification, error, walls)
+    study = TimingStudy(
+        problem, given_result, triangular, trapezoidal, optimal, executable, grid, verification, error, walls
+    )
     study.path_samples = {key: path_samples(problem, result) for key, result in study.results.items()}
     study.operating = {key: operating_curves(problem, study.results[key]) for key in ("given", "time_optimal")}
     return study
