@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from .nlp import KernelFunction, casadi_curve, solve_nlp
+from .nlp import KernelFunction, solve_nlp
 from .path_torques import NLP_FRICTION, POINT_WEIGHTS
 from .timing import OptimizationError, TimingProblem, TimingResult
 
@@ -227,32 +227,11 @@ def _state_function(problem: TimingProblem, max_jerk_m_s3: float) -> ca.Function
 
 
 def _torque_constraints(problem: TimingProblem, b_points: ca.MX, dt: ca.MX, tau: ca.MX) -> ca.MX:
-    """g <= 0: |tau| within the peak curve at every point, RMS within S1 at the mean speed (with the margin).
-
-    Built in SX (the curves are piecewise-linear SX functions), then called on the MX expressions.
-    """
-    n, points = problem.intervals, len(POINT_WEIGHTS) * problem.intervals
-    b_sx, dt_sx, tau_sx = ca.SX.sym("b", points), ca.SX.sym("dt", n), ca.SX.sym("tau", 6 * points)
-    torque = ca.reshape(tau_sx, 6, points)
-    speed_point = ca.sqrt(b_sx + 1e-12)
-    total = ca.sum1(dt_sx)
-    rest = np.zeros(points)
-    rest[0] = rest[-1] = 1.0
-    simpson = [1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0]
-    g = []
-    for i, motor in enumerate(problem.motors):
-        omega = problem.motor_per_s_points[:, i] * speed_point
-        peak = ca.vertcat(*[casadi_curve(motor.peak_curve, omega[p]) for p in range(points)]) * problem.margin
-        extra = ca.DM(rest * problem.friction_nm[i])
-        g.append((torque[i, :].T + extra) / peak - 1.0)
-        g.append((-torque[i, :].T + extra) / peak - 1.0)
-        mean_speed = float(np.sum(problem.motor_per_s_points[1::3, i]) * problem.ds) / total
-        s1 = casadi_curve(motor.continuous_curve, mean_speed) * problem.margin
-        squares = ca.reshape(torque[i, :].T ** 2, len(POINT_WEIGHTS), n)
-        integral = ca.sum1(ca.mtimes(ca.DM(simpson).T, squares).T * dt_sx)
-        g.append(integral / total / s1**2 - 1.0)
-    function = ca.Function("jerk_limited_constraints", [b_sx, dt_sx, tau_sx], [ca.vertcat(*g)])
-    return function(b_points, dt, tau)
+    """The timing problem's limits (peak and RMS torque) in SX, called on the MX expressions."""
+    points = len(POINT_WEIGHTS) * problem.intervals
+    b_sx, dt_sx, tau_sx = ca.SX.sym("b", points), ca.SX.sym("dt", problem.intervals), ca.SX.sym("tau", 6 * points)
+    g = problem.limit_constraints(b_sx, dt_sx, tau_sx)
+    return ca.Function("jerk_limited_constraints", [b_sx, dt_sx, tau_sx], [g])(b_points, dt, tau)
 
 
 def _initial_guess(problem: TimingProblem, start: TimingResult | None, max_jerk: float) -> np.ndarray:

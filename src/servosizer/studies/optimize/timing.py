@@ -76,26 +76,34 @@ class TimingProblem:
 
     def constraint_function(self) -> ca.Function:
         """(b, tau) -> g in SX: g <= 0 scaled to the limits (peak torque at every point and motor,
-        RMS per motor).
+        RMS per motor), with ṡ² linear between the nodes."""
+        n = self.intervals
+        points = len(POINT_WEIGHTS) * n
+        b = ca.SX.sym("b", n + 1)
+        tau = ca.SX.sym("tau", 6 * points)  # point-major: point p's six torques together
+        weight = np.tile(np.array(POINT_WEIGHTS), n)
+        interval = np.repeat(np.arange(n), len(POINT_WEIGHTS))
+        b_point = ca.vertcat(
+            *[(1 - weight[p]) * b[interval[p]] + weight[p] * b[interval[p] + 1] for p in range(points)]
+        )
+        g = self.limit_constraints(b_point, _interval_times(self.ds, b), tau)
+        return ca.Function("timing_constraints", [b, tau], [g], ["b", "tau"], ["g"])
+
+    def limit_constraints(self, b_point: ca.SX, dt: ca.SX, tau_flat: ca.SX) -> ca.SX:
+        """g <= 0 in SX from ṡ² at every point, the time over every interval and the torques at the
+        points (point-major): |tau| within the peak curve at its speed, the RMS within S1 at the mean
+        speed (Simpson's rule in time over each interval's three points), each with the margin.
 
         At the two rest points (start and end) the smooth friction of the NLP is zero while the
         paper's rule gives Mt0 in the direction of the acceleration: Mt0 is added there.
         """
         n = self.intervals
         points = len(POINT_WEIGHTS) * n
-        b = ca.SX.sym("b", n + 1)
-        tau = ca.reshape(ca.SX.sym("tau", 6 * points), 6, points)  # column p: point p
-        weight = np.tile(np.array(POINT_WEIGHTS), n)
-        interval = np.repeat(np.arange(n), len(POINT_WEIGHTS))
-        b_point = ca.vertcat(
-            *[(1 - weight[p]) * b[interval[p]] + weight[p] * b[interval[p] + 1] for p in range(points)]
-        )
+        tau = ca.reshape(tau_flat, 6, points)  # column p: point p
         speed_point = ca.sqrt(b_point + 1e-12)
-        dt = _interval_times(self.ds, b)
         total = ca.sum1(dt)
         rest = np.zeros(points)
         rest[0] = rest[-1] = 1.0
-        # the RMS integral: Simpson's rule in time over each interval's three points
         simpson = [1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0]
         g = []
         for i, motor in enumerate(self.motors):
@@ -109,8 +117,7 @@ class TimingProblem:
             squares = ca.reshape(tau[i, :].T ** 2, len(POINT_WEIGHTS), n)  # column j: interval j
             integral = ca.sum1(ca.mtimes(ca.DM(simpson).T, squares).T * dt)
             g.append(integral / total / s1**2 - 1.0)
-        tau_flat = ca.reshape(tau, -1, 1)
-        return ca.Function("timing_constraints", [b, tau_flat], [ca.vertcat(*g)], ["b", "tau"], ["g"])
+        return ca.vertcat(*g)
 
     def constraints(self, b: ca.MX) -> ca.MX:
         """g <= 0 for symbolic b: the compiled torques inside the SX constraint map."""
