@@ -35,22 +35,25 @@ const Figures = (() => {
         hovertemplate: "t = %{customdata[0]:.3f} s, %{customdata[1]}<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<br>" +
           "s = %{customdata[2]:.4f}, %{customdata[3]:.4f}, %{customdata[4]:.4f} m<br>θ4..6 = %{customdata[5]:.3f}, %{customdata[6]:.3f}, %{customdata[7]:.3f} rad<extra>" + curve.task + "</extra>",
       });
-      const starts = { x: [], y: [], text: [] };
+      // the moves' starts (diamonds) and the time stamps along the curve (dots with the time), one trace
+      const marks = { x: [], y: [], text: [], hover: [], symbol: [], size: [] };
       task.move_index.forEach((move, n) => {
         if (n > 0 && move === task.move_index[n - 1]) return;
-        starts.x.push(curve.speed_rad_s[n]); starts.y.push(curve.torque_nm[n]); starts.text.push(moveName(task, n));
+        marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push("");
+        marks.hover.push(`${moveName(task, n)} starts`); marks.symbol.push("diamond-open"); marks.size.push(9);
       });
-      traces.push({ x: starts.x, y: starts.y, text: starts.text, mode: "markers", name: `${curve.task}: move starts`, showlegend: false,
-        marker: { color: colour, size: 9, symbol: "diamond-open" }, hovertemplate: "%{text} starts<extra>" + curve.task + "</extra>" });
       const duration = task.t_s[task.t_s.length - 1] - task.t_s[0];
       const step = [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5].find((s) => duration / s <= 14) || 10;
-      const marks = { x: [], y: [], text: [] };
       let next = 0;
       task.t_s.forEach((t, n) => {
-        if (t + 1e-9 >= next) { marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push(t.toFixed(2)); next += step; }
+        if (t + 1e-9 < next) return;
+        marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push(t.toFixed(2));
+        marks.hover.push(`t = ${t.toFixed(3)} s`); marks.symbol.push("circle"); marks.size.push(5);
+        next += step;
       });
-      traces.push({ x: marks.x, y: marks.y, text: marks.text, mode: "markers+text", textposition: "top right", showlegend: false, hoverinfo: "skip",
-        marker: { color: colour, size: 5 }, textfont: { size: 9, color: colour } });
+      traces.push({ x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
+        showlegend: false, marker: { color: colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: colour },
+        hovertemplate: "%{hovertext}<extra>" + curve.task + "</extra>" });
     });
     const layout = {
       title: { text: `${axis.axis}: ${axis.motor || "no passing drive train"} (numbers: time from the start, s; zoom out for the peak envelope)`, font: { size: 12 } },
