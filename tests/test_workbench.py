@@ -159,6 +159,11 @@ def test_api_pins_parts_and_downloads_the_report(client, cli_summary):
         assert {"servosizer-report/report.html", "servosizer-report/summary.json"} <= names
         summary = json.loads(archive.read("servosizer-report/summary.json"))
     assert _comparable(summary) == _comparable(cli_summary)
+    # the page's pieces: the diagrams' data without the frames, the frames from the task alone
+    whole = client.post("/api/workbench", json={}).json()
+    diagrams = client.post("/api/diagrams", json={}).json()
+    assert set(diagrams) == {"summary", "plot"} and diagrams["plot"] == whole["plot"]
+    assert client.post("/api/frames", json={}).json() == {"frames": whole["frames"]}
 
 
 def test_the_3d_views_bodies_close_the_loops(machine):
@@ -245,7 +250,12 @@ def _utilisation(page, axis: str, check: str) -> float:
 def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_summary, tmp_path):
     context, page, errors = _open(browser, server)
     assert page.evaluate("document.body.dataset.state") == "ready"
-    assert page.locator(".plot .main-svg").count() >= 6  # six Plotly diagrams
+    # the six torque-speed diagrams: the subplots of one Plotly figure, one per axis with its motor
+    layout = page.evaluate("document.getElementById('torque-speed').layout")
+    assert all(f"xaxis{k}" in layout for k in ("", "2", "3", "4", "5", "6"))
+    titles = [a["text"] for a in layout["annotations"]]
+    for axis, record in cli_summary["axes"].items():
+        assert f"<b>{axis}</b>: {record['motor']}" in titles
     for axis, record in cli_summary["axes"].items():
         row = page.locator(f'#selection-table tr[data-axis="{axis}"]')
         assert record["motor"] in row.inner_text()
@@ -318,18 +328,19 @@ def test_two_sessions_do_not_see_each_others_edits(browser, server):
 def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, server):
     context, page, errors = _open(browser, server)
     assert page.evaluate("document.getElementById('motion').data.length") == 15  # 14 bodies and the TCP path
-    frames = page.evaluate("window.workbench.last.frames[0].t_s.length")
+    frames = page.evaluate("window.workbench.frames[0].t_s.length")
     page.locator("#time-slider").fill(str(frames // 3))
     page.locator("#time-slider").dispatch_event("input")
-    t = page.evaluate(f"window.workbench.last.frames[0].t_s[{frames // 3}]")
+    t = page.evaluate(f"window.workbench.frames[0].t_s[{frames // 3}]")
     assert f"t = {t:.3f} s" in page.locator("#time-label").inner_text()
-    marker = page.evaluate("document.getElementById('plot-M2').layout.shapes[0]")
+    marker = page.evaluate("document.getElementById('torque-speed').layout.shapes[1]")  # M2's subplot
     curve = page.evaluate("window.workbench.last.plot.axes[1].curves[0]")
     times = page.evaluate("window.workbench.last.plot.tasks[0].t_s")
     nearest = int(np.argmin(np.abs(np.array(times) - t)))
     assert (marker["xanchor"], marker["yanchor"]) == (curve["speed_rad_s"][nearest], curve["torque_nm"][nearest])
+    assert (marker["xref"], marker["yref"]) == ("x2", "y2")
     tool = page.evaluate("document.getElementById('motion').data[13]")  # the tool, at that instant
-    expected = page.evaluate(f"window.workbench.last.frames[0].bodies.tool[{frames // 3}]")
+    expected = page.evaluate(f"window.workbench.frames[0].bodies.tool[{frames // 3}]")
     assert tool["x"] == [p[0] for p in expected]
     assert not errors, errors
     context.close()

@@ -32,7 +32,10 @@ def report_files(
 ) -> tuple[dict[str, bytes], dict[str, Any]]:
     """Every file of the report, by relative path, and the summary; ``png`` adds figures/*.png for print."""
     summary = summary_dict(sizing, machine, sources)
-    figure_data = {"plot": plot_data(sizing, summary), "frames": motion_frames(machine, sizing)}
+    figure_data = {
+        "plot": plot_data(sizing, summary),
+        "frames": motion_frames(machine, [d.task for d in sizing.dynamics]),
+    }
     files: dict[str, bytes] = {}
     if png:
         from . import drawing, figures

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from servosizer.model.names import MOTOR_NAMES
+from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import Machine
 from servosizer.sizing.envelope import RPM
 from servosizer.sizing.motor_checks import CHECK_SHORT, CHECK_TITLES, CHECKS
@@ -38,11 +39,10 @@ def _envelope(points_rpm_nm: list[list[float]]) -> dict[str, list[float]]:
     return {"speed_rad_s": x.tolist(), "torque_nm": y.tolist()}
 
 
-def motion_frames(machine: Machine, sizing: Sizing) -> list[dict[str, Any]]:
+def motion_frames(machine: Machine, tasks: list[TaskMotion]) -> list[dict[str, Any]]:
     """Per task, the manipulator's bodies at :data:`FRAMES` times (from the compiled body poses)."""
     out = []
-    for dynamics in sizing.dynamics:
-        task = dynamics.task
+    for task in tasks:
         keep = np.unique(np.linspace(0, task.t.size - 1, min(FRAMES, task.t.size)).round().astype(int))
         bodies = skeletons(machine, task.q[keep])
         out.append(

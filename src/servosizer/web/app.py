@@ -39,6 +39,8 @@ _MEMBERS = ("model", "task", "catalog")
 COMPUTATIONS = {
     "/api/size": "summary",
     "/api/workbench": "workbench",
+    "/api/diagrams": "diagrams",
+    "/api/frames": "frames",
     "/api/samples": "samples",
     "/api/report": "report",
 }
@@ -194,6 +196,8 @@ def create_app(defaults: service.Documents) -> FastAPI:
 def _run(
     what: str, documents: service.Documents, options: SizingOptions, pinned: dict[int, Pin]
 ) -> dict[str, Any] | Response:
+    if what == "frames":  # the tasks alone: no sizing
+        return {"frames": service.task_frames(documents)}
     sizing, machine = service.size(documents, options, pinned)
     if what == "samples":
         return Response(samples_csv(sizing), media_type="text/csv")
@@ -207,8 +211,7 @@ def _run(
     record = service.summary_dict(sizing, machine, documents.sources)
     if what == "summary":
         return record
-    return {
-        "summary": record,
-        "plot": plot_data(sizing, record, histories=False),
-        "frames": motion_frames(machine, sizing),
-    }
+    answer = {"summary": record, "plot": plot_data(sizing, record, histories=False)}
+    if what == "workbench":
+        answer["frames"] = motion_frames(machine, [d.task for d in sizing.dynamics])
+    return answer

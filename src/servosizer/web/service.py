@@ -15,6 +15,7 @@ from servosizer.model.names import MOTOR_NAMES
 from servosizer.model.schema import ModelError, parse_model
 from servosizer.motion.task_file import TaskError, parse_tasks
 from servosizer.motion.task_motion import task_motions
+from servosizer.report.plot_data import motion_frames
 from servosizer.report.summary import Sources, summary_dict
 from servosizer.runtime import Machine
 from servosizer.runtime.library import ModelLibrary, StaleCodeError, load_library
@@ -77,6 +78,13 @@ def size(
     task_file = parse_tasks(documents.task, documents.sources.tasks)
     tasks = task_motions(machine, task_file, MAX_REQUEST_SAMPLES)
     return select_motors(machine, tasks, catalog, options, pinned=pinned), machine
+
+
+def task_frames(documents: Documents) -> list[dict[str, Any]]:
+    """The manipulator's bodies along each task (the 3D view's frames): the tasks alone, no sizing."""
+    machine = machine_for(documents.model, documents.sources.model)
+    task_file = parse_tasks(documents.task, documents.sources.tasks)
+    return motion_frames(machine, task_motions(machine, task_file, MAX_REQUEST_SAMPLES))
 
 
 def choices(documents: Documents) -> dict[str, dict[str, list[str]]]:

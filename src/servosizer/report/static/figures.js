@@ -13,28 +13,29 @@ const Figures = (() => {
     return task.moves[Math.min(task.move_index[n], task.moves.length - 1)];
   }
 
-  // One axis's torque-speed diagram: the chosen motor's envelopes, each task's operating curve with
-  // time stamps as in the paper's Fig. 2 and its moves' starts marked. The 3D view's instant is a
-  // circle drawn as a layout shape by instant() (a shape moves without redrawing the traces).
-  function torqueSpeed(div, axis, tasks) {
+  // One axis's torque-speed traces on the subplot with axes x<ref>, y<ref>: the chosen motor's
+  // envelopes, each task's operating curve with time stamps as in the paper's Fig. 2 and its moves'
+  // starts marked; the legend entries only where ``legend``. Returns the traces and the torque reach.
+  function axisTraces(axis, tasks, ref, legend) {
     const traces = [];
     let reach = 0;
+    const on = (trace) => ({ ...trace, xaxis: `x${ref}`, yaxis: `y${ref}`, showlegend: legend && trace.showlegend !== false, legendgroup: trace.name });
     if (axis.envelopes) {
       const suffix = axis.envelopes.from_ratings ? " (from ratings)" : "";
-      traces.push({ x: axis.envelopes.continuous.speed_rad_s, y: axis.envelopes.continuous.torque_nm, name: `S1${suffix}`, mode: "lines", line: { color: "#444", width: 1.5 }, hoverinfo: "skip" });
-      traces.push({ x: axis.envelopes.peak.speed_rad_s, y: axis.envelopes.peak.torque_nm, name: `peak${suffix}`, mode: "lines", line: { color: "#444", width: 1.5, dash: "dash" }, hoverinfo: "skip" });
+      traces.push(on({ x: axis.envelopes.continuous.speed_rad_s, y: axis.envelopes.continuous.torque_nm, name: `S1${suffix}`, mode: "lines", line: { color: "#444", width: 1.5 }, hoverinfo: "skip" }));
+      traces.push(on({ x: axis.envelopes.peak.speed_rad_s, y: axis.envelopes.peak.torque_nm, name: `peak${suffix}`, mode: "lines", line: { color: "#444", width: 1.5, dash: "dash" }, hoverinfo: "skip" }));
       for (const value of axis.envelopes.continuous.torque_nm) reach = Math.max(reach, Math.abs(value));
     }
     axis.curves.forEach((curve, k) => {
       const colour = COLOURS[k % COLOURS.length];
       const task = tasks[k];
       for (const value of curve.torque_nm) reach = Math.max(reach, Math.abs(value));
-      traces.push({
+      traces.push(on({
         x: curve.speed_rad_s, y: curve.torque_nm, name: curve.task, mode: "lines", line: { color: colour, width: 2 },
         customdata: task.t_s.map((t, n) => [t, moveName(task, n), ...task.q[n]]),
-        hovertemplate: "t = %{customdata[0]:.3f} s, %{customdata[1]}<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<br>" +
+        hovertemplate: `${axis.axis}: t = %{customdata[0]:.3f} s, %{customdata[1]}<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<br>` +
           "s = %{customdata[2]:.4f}, %{customdata[3]:.4f}, %{customdata[4]:.4f} m<br>θ4..6 = %{customdata[5]:.3f}, %{customdata[6]:.3f}, %{customdata[7]:.3f} rad<extra>" + curve.task + "</extra>",
-      });
+      }));
       // the moves' starts (diamonds) and the time stamps along the curve (dots with the time), one trace
       const marks = { x: [], y: [], text: [], hover: [], symbol: [], size: [] };
       task.move_index.forEach((move, n) => {
@@ -51,30 +52,67 @@ const Figures = (() => {
         marks.hover.push(`t = ${t.toFixed(3)} s`); marks.symbol.push("circle"); marks.size.push(5);
         next += step;
       });
-      traces.push({ x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
-        showlegend: false, marker: { color: colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: colour },
-        hovertemplate: "%{hovertext}<extra>" + curve.task + "</extra>" });
+      traces.push(on({ x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
+        showlegend: false, name: `${curve.task} marks`, marker: { color: colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: colour },
+        hovertemplate: "%{hovertext}<extra>" + curve.task + "</extra>" }));
     });
+    return { traces, reach };
+  }
+
+  const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true };
+  const TORQUE_AXIS = { title: { text: "motor torque M [N·m]" }, zeroline: true };
+
+  // One axis's torque-speed diagram (the report's); the 3D view's instant is a circle drawn as a
+  // layout shape by instant() (a shape moves without redrawing the traces).
+  function torqueSpeed(div, axis, tasks) {
+    const { traces, reach } = axisTraces(axis, tasks, "", true);
     const layout = {
       title: { text: `${axis.axis}: ${axis.motor || "no passing drive train"} (numbers: time from the start, s; zoom out for the peak envelope)`, font: { size: 12 } },
       margin: { l: 55, r: 10, t: 35, b: 45 },
-      xaxis: { title: { text: "motor speed ω [rad/s]" }, zeroline: true },
-      yaxis: { title: { text: "motor torque M [N·m]" }, zeroline: true, range: [-1.3 * reach, 1.3 * reach] },
+      xaxis: SPEED_AXIS,
+      yaxis: { ...TORQUE_AXIS, range: [-1.3 * reach, 1.3 * reach] },
       legend: { orientation: "h", y: -0.25, font: { size: 10 } },
       uirevision: axis.axis,
     };
     return Plotly.react(div, traces, layout, CONFIG);
   }
 
+  // Every axis's torque-speed diagram as the subplots of one figure (the workbench's: one figure
+  // draws in about two thirds of the time of six), two rows of three, one legend.
+  function torqueSpeedGrid(div, plot) {
+    const traces = [];
+    const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
+      margin: { l: 60, r: 10, t: 40, b: 50 }, legend: { orientation: "h", y: -0.1, font: { size: 10 } }, uirevision: "torque-speed",
+      annotations: [] };
+    plot.axes.forEach((axis, i) => {
+      const ref = i === 0 ? "" : String(i + 1);
+      const part = axisTraces(axis, plot.tasks, ref, i === 0);
+      traces.push(...part.traces);
+      layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } } };
+      layout[`yaxis${ref}`] = { ...TORQUE_AXIS, title: { text: "M [N·m]", font: { size: 11 } }, range: [-1.3 * part.reach, 1.3 * part.reach] };
+      layout.annotations.push({ text: `<b>${axis.axis}</b>: ${axis.motor || "no passing drive train"}`, xref: `x${ref} domain`, yref: `y${ref} domain`,
+        x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
+    });
+    layout.title = { text: "torque-speed diagrams (numbers: time from the start, s; zoom out for the peak envelope)", font: { size: 12 } };
+    return Plotly.react(div, traces, layout, CONFIG);
+  }
+
   // Move the instant's marker of a torque-speed diagram to task k's sample nearest to time t.
   function instant(div, axis, tasks, k, t) {
+    return Plotly.relayout(div, { shapes: [marker(axis, tasks, k, t, "")] });
+  }
+
+  // The instant's markers on every subplot of torqueSpeedGrid.
+  function instantGrid(div, plot, k, t) {
+    return Plotly.relayout(div, { shapes: plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1))) });
+  }
+
+  function marker(axis, tasks, k, t, ref) {
     const times = tasks[k].t_s;
     let best = 0;
     times.forEach((value, m) => { if (Math.abs(value - t) < Math.abs(times[best] - t)) best = m; });
-    const x = axis.curves[k].speed_rad_s[best];
-    const y = axis.curves[k].torque_nm[best];
-    return Plotly.relayout(div, { shapes: [{ type: "circle", xref: "x", yref: "y", xsizemode: "pixel", ysizemode: "pixel",
-      xanchor: x, yanchor: y, x0: -7, x1: 7, y0: -7, y1: 7, line: { color: "#000", width: 2 } }] });
+    return { type: "circle", xref: `x${ref}`, yref: `y${ref}`, xsizemode: "pixel", ysizemode: "pixel",
+      xanchor: axis.curves[k].speed_rad_s[best], yanchor: axis.curves[k].torque_nm[best], x0: -7, x1: 7, y0: -7, y1: 7, line: { color: "#000", width: 2 } };
   }
 
   // The manipulator at frame 0 of one task (every body from the compiled body poses) and the TCP path.
@@ -153,5 +191,5 @@ const Figures = (() => {
     return Plotly.react(div, traces, layout, CONFIG);
   }
 
-  return { torqueSpeed, instant, motion, pose, history, utilisation, COLOURS };
+  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS };
 })();

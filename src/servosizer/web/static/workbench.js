@@ -192,9 +192,9 @@ function recheckPins(body) {
   return automatic ? pinned : null;
 }
 
-async function post(body) {
+async function post(body, endpoint = "api/diagrams") {
   try {
-    const response = await fetch("api/workbench", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+    const response = await fetch(endpoint, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
     return { ok: response.ok, status: response.status, data: await response.json() };
   } catch (error) {
     setStatus(`no answer from the server: ${error}`, "error");
@@ -212,6 +212,7 @@ function refused(answer) {
 // An edit is answered in two steps when some axis is chosen automatically: first the current drive
 // trains re-checked with the edited input (every diagram and check redrawn, exact for those parts),
 // then the automatic selection, which may change them. With every axis pinned, the first step is all.
+// The 3D view's frames depend on the task alone: they are asked for once the diagrams are drawn.
 async function run() {
   state.running = true;
   while (state.pending) {
@@ -219,6 +220,7 @@ async function run() {
     state.pending = null;
     const started = performance.now();
     const pinned = recheckPins(body);
+    let frames = null;
     if (pinned) {
       setStatus("re-checking the current drive trains…", "busy");
       const first = await post({ ...body, pinned });
@@ -231,10 +233,14 @@ async function run() {
       clearErrors();
       draw(first.data);
       state.latencies.push(performance.now() - started);
+      frames = drawFrames(body);
       document.body.dataset.state = "reselecting";
       setStatus("the current drive trains re-checked; re-selecting the drive trains…", "busy");
       document.body.dataset.rechecks = String(Number(document.body.dataset.rechecks || 0) + 1);
-      if (state.pending) continue; // a newer edit comes first
+      if (state.pending) {
+        await frames;
+        continue; // a newer edit comes first
+      }
     } else {
       setStatus("sizing…", "busy");
     }
@@ -244,10 +250,11 @@ async function run() {
       refused(answer);
     } else {
       clearErrors();
-      draw(answer.data, { motion: !pinned });
+      draw(answer.data);
       const elapsed = performance.now() - started;
       (pinned ? state.selectionLatencies : state.latencies).push(elapsed);
       document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
+      await (frames || drawFrames(body));
       const complete = answer.data.summary.complete;
       setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
       document.body.dataset.state = "ready";
@@ -257,21 +264,27 @@ async function run() {
   state.running = false;
 }
 
+// The 3D view's frames of the body's task, drawn when they come (after the diagrams).
+async function drawFrames(body) {
+  const answer = await post({ task: body.task }, "api/frames");
+  if (!answer || !answer.ok) return;
+  state.frames = answer.data.frames;
+  drawMotion(state.frames);
+}
+
 function finish() {
   state.updates += 1;
   document.body.dataset.updates = String(state.updates);
 }
 
 // -- drawing --------------------------------------------------------------------------------------
-// ``motion``: false when the 3D view already shows this task (the re-check's answer drew it).
-function draw(data, { motion = true } = {}) {
+function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
   drawSelection(data.summary);
   drawPlots(data.plot);
   drawChecks(data.plot, data.summary);
-  // the 3D view follows once the diagrams and the checks are on screen
-  setTimeout(() => { if (state.last === data) (motion ? drawMotion(data.frames) : showFrame()); }, 0);
+  if (state.frames) setTimeout(() => { if (state.last === data) showFrame(); }, 0); // the marker on the new diagrams
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
@@ -289,14 +302,15 @@ function drawMotion(frames) {
 }
 
 function showFrame() {
-  if (!state.last) return;
+  if (!state.last || !state.frames) return;
   const k = Number(document.getElementById("motion-task").value || 0);
-  const frame = state.last.frames[k];
+  const frame = state.frames[k];
+  if (!frame) return;
   const n = Number(document.getElementById("time-slider").value);
   const t = frame.t_s[n];
   document.getElementById("time-label").textContent = `${frame.task}: t = ${t.toFixed(3)} s`;
   Figures.pose("motion", frame, n);
-  for (const axis of state.last.plot.axes) Figures.instant(`plot-${axis.axis}`, axis, state.last.plot.tasks, k, t);
+  Figures.instantGrid("torque-speed", state.last.plot, k, t);
 }
 
 // -- downloads --------------------------------------------------------------------------------------
@@ -341,10 +355,8 @@ function drawSelection(summary) {
 
 function drawPlots(plot) {
   const root = document.getElementById("plots");
-  if (root.children.length !== plot.axes.length) {
-    root.replaceChildren(...plot.axes.map((a) => element("div", { class: "plot", id: `plot-${a.axis}` })));
-  }
-  for (const axis of plot.axes) Figures.torqueSpeed(`plot-${axis.axis}`, axis, plot.tasks);
+  if (!document.getElementById("torque-speed")) root.replaceChildren(element("div", { class: "plot", id: "torque-speed" }));
+  Figures.torqueSpeedGrid("torque-speed", plot);
 }
 
 function drawChecks(plot, summary) {
@@ -385,7 +397,7 @@ async function start() {
     schedule();
   });
   document.getElementById("time-slider").addEventListener("input", showFrame);
-  document.getElementById("motion-task").addEventListener("change", () => drawMotion(state.last.frames));
+  document.getElementById("motion-task").addEventListener("change", () => drawMotion(state.frames));
   for (const button of document.querySelectorAll("[data-download]")) button.addEventListener("click", () => download(button.dataset.download));
   document.getElementById("apply-json").addEventListener("click", () => {
     try {
