@@ -10,6 +10,18 @@ import pytest
 from servosizer.runtime import Machine
 
 ROOT = Path(__file__).resolve().parents[1]
+#: What `servosizer size` calls of a model's code (the sizing and its report): what a model of another
+#: geometry compiles to be sized, and what the parametric code has of the baked code's functions.
+SIZE_FUNCTIONS = (
+    "direct_kinematics",
+    "body_poses",
+    "inverse_kinematics",
+    "inverse_kinematics_motion",
+    "joint_to_actuator_motion",
+    "inverse_dynamics",
+    "motor_torques",
+    "motor_torques_jacobian_rates",
+)
 
 
 @pytest.fixture(scope="session")

@@ -28,17 +28,22 @@ from servosizer.studies.optimize.geometry import (
     tcp_tasks,
 )
 
-#: What `servosizer size` calls of a model's own code (the sizing and its report).
-SIZE_FUNCTIONS = (
-    "direct_kinematics",
-    "body_poses",
-    "inverse_kinematics",
-    "inverse_kinematics_motion",
-    "joint_to_actuator_motion",
-    "inverse_dynamics",
-    "motor_torques",
-    "motor_torques_jacobian_rates",
-)
+from .conftest import SIZE_FUNCTIONS
+
+
+def summed_rms_utilisation(machine: Machine, drive, motors) -> float:
+    """The study's objective by the sizing's own figures: RMS torque over S1 at the mean speed, summed over
+    the motors, mean over the reference tasks sampled on ``machine``."""
+    tasks = task_motions(machine, load_tasks())
+    total = 0.0
+    for task in tasks:
+        options = DynamicsOptions(drive=drive, payload_kg=task.payload_kg)
+        torque = machine.motor_torques(task.q, task.qd, task.qdd, options, check_ranges=False)
+        speed = drive.motor_rates(task.qd)
+        for i, motor in enumerate(motors):
+            s1 = float(motor.continuous_torque_at(np.array([time_average(task.t, np.abs(speed[:, i]))]))[0])
+            total += rms(task.t, torque[:, i]) / s1 / len(tasks)
+    return total
 
 
 @pytest.fixture(scope="module")
@@ -68,15 +73,7 @@ def test_the_geometry_gradients_equal_central_differences(problem: GeometryProbl
 
 def test_the_objective_is_the_summed_rms_utilisation(machine: Machine, problem: GeometryProblem) -> None:
     """At the start, the objective against the sizing's own figures on the baked code."""
-    tasks = task_motions(machine, load_tasks())
-    expected = 0.0
-    for task in tasks:
-        options = DynamicsOptions(drive=problem.drive, payload_kg=task.payload_kg)
-        torque = machine.motor_torques(task.q, task.qd, task.qdd, options, check_ranges=False)
-        speed = problem.drive.motor_rates(task.qd)
-        for i, motor in enumerate(problem.motors):
-            s1 = float(motor.continuous_torque_at(np.array([time_average(task.t, np.abs(speed[:, i]))]))[0])
-            expected += rms(task.t, torque[:, i]) / s1 / len(tasks)
+    expected = summed_rms_utilisation(machine, problem.drive, problem.motors)
     assert problem.evaluate(np.zeros(problem.size))[0][0] == pytest.approx(expected, rel=1e-9)
 
 
@@ -124,17 +121,8 @@ def test_the_geometry_study_on_the_reference_task(tmp_path) -> None:
     assert sized["optimum"]["total_rated_power_w"] <= reference_power
     assert record["total_rated_power_w"]["optimum"] == sized["optimum"]["total_rated_power_w"]
     # the objective at the optimum, recomputed on the optimised model's baked code
-    baked = Machine.load(model_path, code)
-    tasks = task_motions(baked, load_tasks())
     catalog = load_catalog(None)
     motors = [catalog[name] for name in record["motors"]]
     _, drive, _ = study_motors(Machine.load(), task_motions(Machine.load(), load_tasks()), catalog, None)
-    objective = 0.0
-    for task in tasks:
-        options = DynamicsOptions(drive=drive, payload_kg=task.payload_kg)
-        torque = baked.motor_torques(task.q, task.qd, task.qdd, options, check_ranges=False)
-        speed = drive.motor_rates(task.qd)
-        for i, motor in enumerate(motors):
-            s1 = float(motor.continuous_torque_at(np.array([time_average(task.t, np.abs(speed[:, i]))]))[0])
-            objective += rms(task.t, torque[:, i]) / s1 / len(tasks)
+    objective = summed_rms_utilisation(Machine.load(model_path, code), drive, motors)
     assert objective == pytest.approx(record["optimum"]["objective"], rel=1e-6)

@@ -20,19 +20,10 @@ from servosizer.model.names import POSE_NAMES, Q_NAMES
 from servosizer.model.parameters import POINT_PARAMETER_NAMES, parameter_values
 from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machine
 
-from .conftest import random_states
+from .conftest import SIZE_FUNCTIONS, random_states
 
 REFERENCE = parse_toml(
     resources.files("servosizer.data").joinpath("reference.toml").read_text(), "reference", ModelError
-)
-PARAMETRIC_FUNCTIONS = (
-    "direct_kinematics",
-    "inverse_kinematics",
-    "inverse_kinematics_motion",
-    "joint_to_actuator_motion",
-    "inverse_dynamics",
-    "motor_torques",
-    "motor_torques_jacobian_rates",
 )
 
 
@@ -111,6 +102,7 @@ def _inputs(machine: Machine, name: str, q, qd, qdd) -> list[np.ndarray]:
     rng = np.random.default_rng(5)
     return {
         "direct_kinematics": [q],
+        "body_poses": [q],
         "inverse_kinematics": [pose],
         "inverse_kinematics_motion": [pose, rng.uniform(-0.5, 0.5, (len(q), 6)), rng.uniform(-2, 2, (len(q), 6))],
         "joint_to_actuator_motion": [joints, qd, qdd],
@@ -130,7 +122,7 @@ def test_the_derivation_has_exactly_the_runtimes_numbers() -> None:
             assert values[symbol.name] == value, (spec.name, symbol.name)
 
 
-@pytest.mark.parametrize("name", PARAMETRIC_FUNCTIONS)
+@pytest.mark.parametrize("name", SIZE_FUNCTIONS)
 def test_parametric_equals_baked_on_the_reference(machine: Machine, parametric: Machine, name: str) -> None:
     q, qd, qdd = _states(machine, 500, seed=41)
     inputs = _inputs(machine, name, q, qd, qdd)
@@ -192,8 +184,7 @@ def test_the_point_jacobian_equals_central_differences(parametric: Machine) -> N
     for j in range(len(POINT_PARAMETER_NAMES)):
         torques = []
         for sign in (1.0, -1.0):
-            shifted = copy.copy(parametric)
-            shifted.model_inputs = {**parametric.model_inputs, "points": points + sign * step * np.eye(len(points))[j]}
+            shifted = parametric.with_points(points + sign * step * np.eye(len(points))[j])
             torques.append(shifted.motor_torques(q, qd, qdd, options, check=False))
         central = (torques[0] - torques[1]) / (2 * step)
         errors.append(np.abs(jacobian[:, :, j] - central).max())
@@ -305,8 +296,7 @@ def test_the_task_point_jacobian_equals_central_differences(machine: Machine, pa
     for j, name in enumerate(POINT_PARAMETER_NAMES):
         shifted = []
         for sign in (1.0, -1.0):
-            moved = copy.copy(parametric)
-            moved.model_inputs = {**parametric.model_inputs, "points": points + sign * step * np.eye(points.size)[j]}
+            moved = parametric.with_points(points + sign * step * np.eye(points.size)[j])
             shifted.append(through_ik(moved))
         for key, plus, minus in zip(
             ("d_torque", "d_q", "d_qd", "d_diagnostics"), *(v[:4] for v in shifted), strict=True

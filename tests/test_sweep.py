@@ -25,7 +25,7 @@ from servosizer.studies.sweep.summary import pareto_mask
 from servosizer.studies.sweep.variants import SweepError, load_sweep
 from servosizer.studies.workspace import OK, Primitive, evaluate_point, workspace_map
 
-from .conftest import ROOT
+from .conftest import ROOT, SIZE_FUNCTIONS
 
 LEADS = ROOT / "tests/data/sweep-leads.toml"
 
@@ -128,19 +128,7 @@ def test_a_variant_on_the_parametric_code_sizes_as_its_compiled_code(tmp_path):
     spec.write_text('[sweep]\nname = "p"\n[[parameter]]\npath = "points.E_world_m"\nvalues = [[0.0, -0.66, 0.25]]\n')
     model = parse_model(load_sweep(spec).variants()[0].model_data, "variant")
     code = tmp_path / "code"
-    build_code(
-        model,
-        code,
-        (
-            "direct_kinematics",
-            "inverse_kinematics_motion",
-            "inverse_dynamics",
-            "motor_torques_jacobian_rates",
-            "motor_torques",
-            "inverse_kinematics",
-            "joint_to_actuator_motion",
-        ),
-    )
+    build_code(model, code, SIZE_FUNCTIONS)
     sizings = []
     for machine in (Machine(model, load_library(model, code)), machine_for(model)):
         tasks = task_motions(machine, load_tasks(None))

@@ -125,14 +125,14 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
         except (KinematicsError, ValueError) as error:
             raise TaskError(f"{context}, at t = {clock:.3f} s: {error}") from None
         budget.take(duration_s, spec.rate_hz, context)
-        if planned is not None and not isinstance(planned, SampledMotion):
+        if planned is not None and not isinstance(planned, ActuatorMotion):
             warning = check_sampling(planned.profile, spec.rate_hz, context, _travel(planned))
             if warning is not None:
                 warnings.append(warning)
         try:
             motion = _execute(machine, planned, duration_s, q, spec.rate_hz, not spec.allow_range_violations)
         except KinematicsError as error:
-            local = planned.t if isinstance(planned, SampledMotion) else sample_times(duration_s, spec.rate_hz)
+            local = planned.t if isinstance(planned, ActuatorMotion) else sample_times(duration_s, spec.rate_hz)
             time = clock + float(local[min(error.sample, local.size - 1)])
             raise TaskError(f"{context}, at t = {time:.3f} s: {error}") from None
         except ValueError as error:
@@ -205,27 +205,6 @@ def _joints_of(machine: Machine, q: np.ndarray) -> np.ndarray:
     return np.array([result["theta1"][0], result["beta"][0], result["alpha"][0], *q[3:]])
 
 
-@dataclass(frozen=True)
-class SampledMotion:
-    """A sampled move's motion as given (its own sample times, from 0)."""
-
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-    qdd: np.ndarray
-    file: str
-
-    def __init__(self, samples: np.ndarray, file: str) -> None:
-        object.__setattr__(self, "t", samples[:, 0] - samples[0, 0])
-        for name, columns in (("q", slice(1, 7)), ("qd", slice(7, 13)), ("qdd", slice(13, 19))):
-            object.__setattr__(self, name, np.ascontiguousarray(samples[:, columns]))
-        object.__setattr__(self, "file", file)
-
-    @property
-    def duration_s(self) -> float:
-        return float(self.t[-1])
-
-
 def _travel(planned: LinearMove | PointToPointMove) -> float:
     """The largest distance a coordinate covers (m or rad): the line's length, or the largest change."""
     if isinstance(planned, LinearMove):
@@ -238,7 +217,8 @@ def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell | Sampled, q
     if isinstance(move, Dwell):
         return None, move.duration_s
     if isinstance(move, Sampled):
-        motion = SampledMotion(move.samples, move.file)
+        samples = move.samples
+        motion = ActuatorMotion(samples[:, 0] - samples[0, 0], samples[:, 1:7], samples[:, 7:13], samples[:, 13:19])
         gap = np.abs(motion.q[0] - q)
         if gap.max() > 1e-6:
             k = int(np.argmax(gap))
@@ -246,7 +226,7 @@ def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell | Sampled, q
                 f"{move.file} starts {gap[k]:.3g} away from where the last move ended in {Q_NAMES[k]}: "
                 "its first sample must be the pose the task is in"
             )
-        return motion, motion.duration_s
+        return motion, float(motion.t[-1])
     if isinstance(move, Linear):
         start = machine.direct_kinematics(q[None, :], check_ranges=False)
         line = LinearMove(
@@ -292,9 +272,9 @@ def _execute(
         t = sample_times(duration_s, rate_hz)
         zero = np.zeros((t.size, 6))
         return ActuatorMotion(t, np.repeat(q[None, :], t.size, axis=0), zero, zero.copy())
-    if isinstance(planned, SampledMotion):
+    if isinstance(planned, ActuatorMotion):  # a sampled move, taken as given
         machine.direct_kinematics(planned.q, check_ranges=check_ranges)  # reach and ranges, naming the sample
-        return ActuatorMotion(planned.t, planned.q, planned.qd, planned.qdd)
+        return planned
     motion = planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges)
     if isinstance(planned, LinearMove):
         _continue_wrist(motion.q, q)

@@ -400,17 +400,18 @@ class Machine(ForwardDynamics):
         twist = _as_samples(twist, 6, "twist")
         twist_rate = _as_samples(twist_rate, 6, "twist_rate")
         drive_block, friction_block = (options or DynamicsOptions()).input_blocks(self.model, pose.shape[0])
-        array = self._evaluate(
+        result = self._evaluate(
             "task_torques_jacobian_points", pose, twist, twist_rate, drive_block, friction_block, threads=threads
-        ).array
-        width = len(POINT_PARAMETER_NAMES)
-        jacobian = array[:, 27:].reshape(-1, 21, width)
+        )
+        differentiated = result.names.index("qdd_s1")  # the outputs before q̈ have a Jacobian, after it
+        start = differentiated + len(Q_NAMES)
+        jacobian = result.array[:, start:].reshape(-1, differentiated, len(POINT_PARAMETER_NAMES))
         return {
-            "torque": array[:, :6],
-            "q": array[:, 6:12],
-            "qd": array[:, 12:18],
-            "diagnostics": array[:, 18:21],
-            "qdd": array[:, 21:27],
+            "torque": result.vector("M", "123456"),
+            "q": result.vector("q_", Q_NAMES),
+            "qd": result.vector("qd_", Q_NAMES),
+            "diagnostics": result.vector("", ("disc_alpha", "disc_beta", "cond_wrist")),
+            "qdd": result.vector("qdd_", Q_NAMES),
             "d_torque": jacobian[:, :6],
             "d_q": jacobian[:, 6:12],
             "d_qd": jacobian[:, 12:18],
@@ -422,6 +423,16 @@ class Machine(ForwardDynamics):
         if not self.parametric:
             raise ValueError("only the parametric code evaluates another model; a baked library is one model's")
         return Machine(model, self.library)
+
+    def with_points(self, points: np.ndarray) -> Machine:
+        """The parametric code with its ``points`` block replaced (24, POINT_PARAMETER_NAMES order) and the
+        model's other numbers kept: for derivatives and designs, which move the points off any one model
+        file (``self.model`` still describes the model the points came from)."""
+        if not self.parametric:
+            raise ValueError("only the parametric code takes the points as inputs")
+        moved = Machine(self.model, self.library)
+        moved.model_inputs = {**self.model_inputs, "points": np.asarray(points, dtype=float)}
+        return moved
 
     def dynamics_per_drive(
         self,

@@ -148,23 +148,15 @@ def axis_responses(
     for (transmission, rotor), held in zip(requests, helds, strict=True):
         axis, n = transmission.axis, str(transmission.axis + 1)
         lever = transmission.apply(drive, 0.0)  # leads and reduction: those of every trial of this request
-        direction = lever.actuator_from_motor()[:, axis]
-
-        def figures(axis: int = axis, n: str = n, lever: DriveParameters = lever, direction: np.ndarray = direction):
-            result, jacobian = next(results), next(loads)
-            load = sum(direction[j] * jacobian[f"dM{n}_dqdd_{name}"] for j, name in enumerate(Q_NAMES))
-            force = result[f"Q{n}"] if axis < 3 else None
-            return result, (result[f"M{n}"], through_torque_nm(result, lever, axis), load, force)
-
         if rotor is not None:
-            result, (m, t, load, f) = figures()
+            result, (m, t, load, f) = _figures(next(results), next(loads), axis, lever)
             zero_slope = np.zeros(rows.size)
             # _at() adds the shaft inertia times a zero slope: the values stand for this rotor exactly
             pairs = {"torque_nm": (m, zero_slope), "through_nm": (t, zero_slope), "load_inertia": (load, zero_slope)}
             pairs["axial_force_n"] = None if f is None else (f, zero_slope)
         else:
-            result, (m0, t0, l0, f0) = figures()
-            _, (m1, t1, l1, f1) = figures()
+            result, (m0, t0, l0, f0) = _figures(next(results), next(loads), axis, lever)
+            _, (m1, t1, l1, f1) = _figures(next(results), next(loads), axis, lever)
             slope = 1.0 / _PROBE_KG_M2
             pairs = {
                 "torque_nm": (m0, (m1 - m0) * slope),
@@ -179,6 +171,18 @@ def axis_responses(
         own = Result(np.stack([result[c][spread] for c in columns]).T, columns)
         out.append(AxisResponse(task=task, axis=axis, transmission=transmission, result=own, held=held, **spread_pairs))
     return out
+
+
+def _figures(
+    result: Result, jacobian: Result, axis: int, lever: DriveParameters
+) -> tuple[Result, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]]:
+    """One trial's figures of ``axis``: motor torque, the torque through the transmission, the load
+    inertia (d torque / d motor acceleration along the axis's motor) and, for a screw, its force."""
+    n = str(axis + 1)
+    direction = lever.actuator_from_motor()[:, axis]
+    load = sum(direction[j] * jacobian[f"dM{n}_dqdd_{name}"] for j, name in enumerate(Q_NAMES))
+    force = result[f"Q{n}"] if axis < 3 else None
+    return result, (result[f"M{n}"], through_torque_nm(result, lever, axis), load, force)
 
 
 def _distinct_samples(task: TaskMotion) -> tuple[np.ndarray, np.ndarray]:

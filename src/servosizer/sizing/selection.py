@@ -192,7 +192,7 @@ class _Evaluator:
     def _compute_responses(self) -> None:
         wanted: dict[tuple, tuple[Transmission, float | None]] = {}
         for axis in range(6):
-            for _, transmission in self.combinations(axis):
+            for transmission in self.transmissions(axis):
                 key = self._response_key(transmission)
                 wanted.setdefault(key, (transmission, key[-1]))
         requests = list(wanted.values())
@@ -307,15 +307,19 @@ class _Evaluator:
         assert last is not None
         return last
 
+    def transmissions(self, axis: int) -> list[Transmission]:
+        """The transmissions the catalog offers ``axis`` (within its pin), in the documented order."""
+        pin = self.pinned.get(axis, Pin())
+        options = sorted(transmission_options(self.machine.model, self.catalog, axis), key=Transmission.sort_key)
+        return [t for t in options if pin.transmission is None or t.name == pin.transmission]
+
     def combinations(self, axis: int) -> Iterator[tuple[Motor, Transmission]]:
         """Every motor x transmission the catalog offers ``axis`` (within its pins), in the documented order."""
         pin = self.pinned.get(axis, Pin())
-        options = sorted(transmission_options(self.machine.model, self.catalog, axis), key=Transmission.sort_key)
+        transmissions = self.transmissions(axis)
         for motor in self.catalog.motors:
-            if pin.motor is not None and motor.name != pin.motor:
-                continue
-            for transmission in options:
-                if pin.transmission is None or transmission.name == pin.transmission:
+            if pin.motor is None or motor.name == pin.motor:
+                for transmission in transmissions:
                     yield motor, transmission
 
 

@@ -17,7 +17,6 @@ sample reachable (the closed forms' discriminants positive).
 
 from __future__ import annotations
 
-import copy
 import math
 import re
 import time
@@ -120,17 +119,23 @@ def free_directions(free: list[str]) -> tuple[list[str], np.ndarray]:
     return labels, np.column_stack(columns)
 
 
+def _point_of(label: str) -> str:
+    """The point a free coordinate belongs to: "A" for "A_x", "P" for "PO_y"."""
+    prefix = label.split("_")[0]
+    return "P" if prefix == "PO" else prefix
+
+
 def displacement_bounds(labels: list[str], bounds: dict[str, object] | None) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper displacement of each free coordinate (m): ``bounds`` maps a point ("A": half
     width) or a coordinate ("A_x": half width or [low, high]) to its range; the default ±5 cm."""
     bounds = bounds or {}
-    known = set(labels) | {label.split("_")[0] for label in labels} | {"P" for label in labels if label[:2] == "PO"}
+    known = set(labels) | {_point_of(label) for label in labels}
     unknown = sorted(set(bounds) - known)
     if unknown:
         raise GeometryError(f"bounds: {', '.join(unknown)} is not a free point or coordinate ({', '.join(labels)})")
     lower, upper = [], []
     for label in labels:
-        point = "P" if label.startswith("PO") else label.split("_")[0]
+        point = _point_of(label)
         value = bounds.get(label, bounds.get(point, DEFAULT_HALF_WIDTH_M))
         if isinstance(value, int | float):
             low, high = -float(value), float(value)
@@ -177,9 +182,7 @@ class GeometryProblem:
 
     def at(self, x: np.ndarray) -> Machine:
         """The parametric code with the displaced points (the model's other numbers as they are)."""
-        moved = copy.copy(self.machine)
-        moved.model_inputs = {**self.machine.model_inputs, "points": self.points(x)}
-        return moved
+        return self.machine.with_points(self.points(x))
 
     def evaluate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """[objective, *CONSTRAINTS] at x and their Jacobian (1 + len(CONSTRAINTS), n)."""

@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from servosizer.runtime import DynamicsOptions
+
 from .nlp import KernelFunction, solve_nlp
 from .path_torques import NLP_FRICTION, POINT_WEIGHTS
 from .timing import OptimizationError, TimingProblem, TimingResult
@@ -37,8 +39,6 @@ class PointTorques:
     """tau (6P) at the problem's points as a function of (ṡ², s̈) at each point (2P: all b, then all a)."""
 
     def __init__(self, problem: TimingProblem) -> None:
-        from servosizer.runtime import DynamicsOptions
-
         self.problem = problem
         self.path = problem.points
         self.count = self.path.s_m.size
@@ -124,14 +124,14 @@ def _point_states(problem: TimingProblem, x: ca.SX, n: int) -> tuple[ca.SX, ca.S
     b_points, a_points, dt = [], [], []
     for k in range(n):
         for w in POINT_WEIGHTS:
-            if k == 0:
-                t = tau0 * (w + 1e-12) ** (1.0 / 3.0) if w > 0 else 0.0
-                b_points.append((j0 * t**2 / 2.0) ** 2 if w > 0 else ca.SX(0.0))
-                a_points.append(j0 * t if w > 0 else ca.SX(0.0))
-            elif k == n - 1:
-                t = taun * (1.0 - w + 1e-12) ** (1.0 / 3.0) if w < 1 else 0.0
-                b_points.append((jn * t**2 / 2.0) ** 2 if w < 1 else ca.SX(0.0))
-                a_points.append(-jn * t if w < 1 else ca.SX(0.0))
+            if k == 0:  # s = j t³ / 6 from rest: at s = w Δs, t = τ w^(1/3)
+                t = tau0 * w ** (1.0 / 3.0)
+                b_points.append((j0 * t**2 / 2.0) ** 2)
+                a_points.append(j0 * t)
+            elif k == n - 1:  # the mirror image, to rest
+                t = taun * (1.0 - w) ** (1.0 / 3.0)
+                b_points.append((jn * t**2 / 2.0) ** 2)
+                a_points.append(-jn * t)
             else:
                 bk, ak, ak1 = b_nodes[k - 1], a_nodes[k - 1], a_nodes[k]
                 b_points.append(bk + 2.0 * ds * (ak * w + (ak1 - ak) * w**2 / 2.0))

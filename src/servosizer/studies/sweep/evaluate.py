@@ -11,6 +11,7 @@ writing) is still stored once.
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import time
@@ -38,7 +39,10 @@ def variant_file(out_dir: Path, variant_id: str) -> Path:
     return out_dir / "variants" / f"{variant_id}.parquet"
 
 
-_PARAMETRIC: list[ModelLibrary] = []  # loaded once per worker process
+@functools.cache
+def _parametric_library() -> ModelLibrary:
+    """The shipped parametric code, loaded once per worker process."""
+    return load_parametric_library()
 
 
 def machine_for(model: Model) -> Machine:
@@ -46,9 +50,7 @@ def machine_for(model: Model) -> Machine:
     code, which takes the model's numbers as inputs: nothing is generated or compiled."""
     if model.hash == load_model(None).hash:
         return Machine(model, load_library(model))
-    if not _PARAMETRIC:
-        _PARAMETRIC.append(load_parametric_library())
-    return Machine(model, _PARAMETRIC[0])
+    return Machine(model, _parametric_library())
 
 
 def evaluate_variant(
