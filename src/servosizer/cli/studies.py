@@ -277,7 +277,7 @@ def optimize(
         out.print(
             f"[bold]geometry[/] ({', '.join(g['free'])} free): summed RMS utilisation {g['start']['objective']:.3f} -> "
             f"{g['optimum']['objective']:.3f} ({100 * g['improvement']:.1f} % lower; random search of "
-            f"{g['random_search']['budget']}: {g['random_search']['best_objective']}); total rated power "
+            f"{g['random_search']['budget']}: {_objective(g['random_search']['best_objective'])}); total rated power "
             f"{power['start']} W -> {power['optimum']} W after re-selection; "
             f"binding: {', '.join(g['binding']) or 'none'}"
         )
@@ -286,3 +286,7 @@ def optimize(
             f"{target / 'model.toml'}"
         )
     out.print(f"report: {target / 'report.html'} (summary.json, figures/ beside it)")
+
+
+def _objective(value: float | None) -> str:
+    return "none feasible" if value is None else f"{value:.3f}"
