@@ -1,5 +1,6 @@
-"""Compiles the committed generated C at install: the shipped reference model's baked code, and the
-parametric code (the model's numbers as inputs) that serves any geometry of the architecture.
+"""Compiles the committed generated C at install: the shipped reference model's baked code, the
+parametric code (the model's numbers as inputs) that serves any geometry of the architecture, and
+the closed-loop simulation engine.
 
 The library is built as an extension-module file so that it lands inside the package; the
 runtime loads it with ctypes (it has no Python entry point). It is built by the same pipeline
@@ -20,6 +21,8 @@ LIBRARIES = {
     "servosizer._reference_lib": Path("generated") / "reference",
     "servosizer._parametric_lib": Path("generated") / "parametric",
 }
+#: The closed-loop simulation engine: shipped C that calls a model library's kernels by pointer.
+ENGINE = ("servosizer._simulation_lib", Path("src") / "servosizer" / "runtime" / "engine" / "closed_loop.c")
 
 
 def extension(name: str, generated: Path) -> Extension:
@@ -36,6 +39,9 @@ class BuildSharedLibrary(build_ext):
 
 
 setup(
-    ext_modules=[extension(name, generated) for name, generated in LIBRARIES.items()],
+    ext_modules=[
+        *(extension(name, generated) for name, generated in LIBRARIES.items()),
+        Extension(ENGINE[0], sources=[str(ENGINE[1])]),
+    ],
     cmdclass={"build_ext": BuildSharedLibrary},
 )

@@ -83,6 +83,11 @@ class CompiledFunction:
         ]
         return function
 
+    @property
+    def address(self) -> int:
+        """The batched C function's address, for C code that calls it (the simulation engine)."""
+        return int(ctypes.cast(self._batch, ctypes.c_void_p).value)
+
     def __call__(
         self, *inputs: np.ndarray, threads: int | None = None, scalar: bool = False, out: np.ndarray | None = None
     ) -> np.ndarray:

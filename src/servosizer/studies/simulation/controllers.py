@@ -72,6 +72,10 @@ class Controller:
             "kd_nm_s_per_rad": self.kd_motor.tolist(),
         }
 
+    def engine_gains(self) -> tuple[np.ndarray, np.ndarray]:
+        """(Kp, Kd) per axis as the compiled engine takes them: on the motor angles (N·m/rad, N·m·s/rad)."""
+        return self.kp_motor, self.kd_motor
+
     def _pd(self, q, qd, q_ref, qd_ref) -> np.ndarray:
         error = (q_ref - q) @ self.motor_from_actuator.T
         error_rate = (qd_ref - qd) @ self.motor_from_actuator.T
@@ -118,6 +122,11 @@ class ComputedTorque(Controller):
             "kp_1_per_s2": w**2,
             "kd_1_per_s": 2.0 * self.gains.damping * w,
         }
+
+    def engine_gains(self) -> tuple[np.ndarray, np.ndarray]:
+        """(Kp, Kd) per axis on the error dynamics (1/s², 1/s)."""
+        w = self.gains.omega_rad_s
+        return np.full(6, w**2), np.full(6, 2.0 * self.gains.damping * w)
 
     def torque(self, q, qd, q_ref, qd_ref, qdd_ref, payload_kg, a, b) -> np.ndarray:
         w = self.gains.omega_rad_s

@@ -10,22 +10,22 @@ acceleration matched at every sample), so its derivatives are consistent at any 
 
 from __future__ import annotations
 
+import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.interpolate import BPoly
 
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import DriveParameters, Friction, Machine
 from servosizer.sizing.catalog import Motor
 
+from .compiled import simulate_compiled, tick_times
+from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
 from .controllers import Controller, Gains, PlantModel, make_controller
 
-
-class SimulationError(RuntimeError):
-    """An integration that cannot go on (the state leaves the workspace, the solver gives up)."""
+__all__ = ["ControlSettings", "IntegratorSettings", "Reference", "SimulationError", "SimulationResult", "simulate"]
 
 
 @dataclass(frozen=True)
@@ -44,71 +44,6 @@ class IntegratorSettings:
                 raise ValueError(f"integrator {name} must be > 0, got {getattr(self, name)}")
 
 
-@dataclass
-class Reference:
-    """The task's motion as a C2 function of time."""
-
-    t: np.ndarray
-    position: BPoly
-    payload_t: np.ndarray
-    payload_kg: np.ndarray
-
-    @classmethod
-    def from_task(cls, task: TaskMotion) -> Reference:
-        keep = np.concatenate([[True], np.diff(task.t) > 0])  # one sample per time (boundaries appear twice)
-        t = task.t[keep]
-        data = np.stack([task.q[keep], task.qd[keep], task.qdd[keep]], axis=1)
-        starts = np.array([s.start_s for s in task.segments])
-        payloads = np.array([s.payload_kg for s in task.segments])
-        return cls(t, BPoly.from_derivatives(t, data), starts, payloads)
-
-    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        return self.position(t), self.position(t, 1), self.position(t, 2)
-
-    def payload_at(self, t: float) -> float:
-        k = int(np.searchsorted(self.payload_t, t, side="right")) - 1
-        return float(self.payload_kg[max(k, 0)])
-
-
-@dataclass
-class SimulationResult:
-    task: TaskMotion
-    controller: dict[str, object]
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-    q_ref: np.ndarray
-    qd_ref: np.ndarray
-    torque_command_nm: np.ndarray
-    torque_nm: np.ndarray
-    torque_limit_nm: np.ndarray
-    motor_speed_rad_s: np.ndarray
-    tcp_error_m: np.ndarray
-    orientation_error_rad: np.ndarray
-    integrator: dict[str, object]
-    wall_time_s: float
-    motors: list[str] = field(default_factory=list)
-
-    @property
-    def saturated(self) -> np.ndarray:
-        return np.abs(self.torque_command_nm) > self.torque_limit_nm * (1 + 1e-12)
-
-    def saturation_events(self) -> list[list[tuple[float, float]]]:
-        """Per motor, the (start, end) times (s) of each run of saturated samples."""
-        events: list[list[tuple[float, float]]] = []
-        for k in range(6):
-            mask = self.saturated[:, k].astype(int)
-            edges = np.flatnonzero(np.diff(np.concatenate([[0], mask, [0]])))
-            events.append(
-                [(float(self.t[a]), float(self.t[b - 1])) for a, b in zip(edges[::2], edges[1::2], strict=True)]
-            )
-        return events
-
-    def saturation_time_s(self) -> np.ndarray:
-        """Per motor, the time the command exceeds the motor's envelope (trapezoidal over the samples)."""
-        return np.trapezoid(self.saturated.astype(float), self.t, axis=0)
-
-
 class _Plant:
     """The right-hand side of the closed loop, batched over columns of y (12, k)."""
 
@@ -121,16 +56,30 @@ class _Plant:
         drive = model.drive
         self.motor_from_actuator = np.linalg.inv(drive.actuator_from_motor())
         self.evaluations = 0
+        #: Discrete control: (tick time, the held command, the current loop's output at the tick, its
+        #: time constant); None: the controller acts at every instant.
+        self.hold: tuple[float, np.ndarray, np.ndarray, float] | None = None
 
-    def loads(self, t: float, q: np.ndarray, qd: np.ndarray):
-        """A and b (only for a controller that uses the model; else None), the command, the torque
-        applied after saturation, the limits and the motor speeds."""
+    def command(self, t: float, q: np.ndarray, qd: np.ndarray):
+        """A and b (only for a controller that uses the model; else None) and the controller's command."""
         payload = self.reference.payload_at(t)
         a = b = None
         if self.controller.uses_model:
             a, b = self.machine.inertia_and_bias(q, qd, self.model.options(payload), check=False)
         q_ref, qd_ref, qdd_ref = self.reference(t)
-        command = self.controller.torque(q, qd, q_ref, qd_ref, qdd_ref, payload, a, b)
+        return a, b, self.controller.torque(q, qd, q_ref, qd_ref, qdd_ref, payload, a, b)
+
+    def loads(self, t: float, q: np.ndarray, qd: np.ndarray):
+        """A and b (only for a continuous controller that uses the model; else None), the torque asked
+        (the command, or the held command through the current loop), the torque applied after
+        saturation, the limits and the motor speeds."""
+        if self.hold is None:
+            a, b, command = self.command(t, q, qd)
+        else:
+            a = b = None
+            tick, held, lag, lag_s = self.hold
+            decay = math.exp(-(t - tick) / lag_s) if lag_s > 0 else 0.0
+            command = np.broadcast_to(held + (lag - held) * decay, q.shape)
         speed = qd @ self.motor_from_actuator.T
         limit = np.stack([m.peak_torque_at(speed[:, k]) for k, m in enumerate(self.motors)], axis=1)
         applied = np.clip(command, -limit, limit)
@@ -157,6 +106,54 @@ class _Plant:
         return out.reshape(y.shape)
 
 
+def _integrate_continuous(plant: _Plant, span: tuple[float, float], y0: np.ndarray, times, settings, atol):
+    solution = solve_ivp(
+        plant,
+        span,
+        y0,
+        method=settings.method,
+        t_eval=times,
+        rtol=settings.rtol,
+        atol=atol,
+        max_step=settings.max_step_s,
+        vectorized=settings.method in ("Radau", "BDF"),
+    )
+    if not solution.success:
+        raise SimulationError(f"the integrator stopped at t = {solution.t[-1]:.4f} s: {solution.message}")
+    return solution.t, solution.y.T, int(solution.nfev), int(getattr(solution, "njev", 0))
+
+
+def _integrate_discrete(plant: _Plant, ticks: np.ndarray, y0: np.ndarray, control: ControlSettings, settings, atol):
+    """The sampled loop: the command from the sample at each tick, held over the period (after the
+    delay), through the current loop; the plant integrated period by period. Returns the states and
+    the held commands and current-loop outputs at the ticks."""
+    states = np.empty((ticks.size, 12))
+    held_at = np.empty((ticks.size, 6))
+    lag_at = np.empty((ticks.size, 6))
+    states[0] = y0
+    evaluations = jacobians = 0
+    pending = lag = np.zeros(6)
+    for k, tick in enumerate(ticks):
+        q, qd = states[k, None, :6], states[k, None, 6:]
+        computed = plant.command(tick, q, qd)[2][0]
+        if k == 0:
+            pending = lag = computed
+        held = pending if control.delay_samples else computed
+        pending = computed
+        held_at[k], lag_at[k] = held, lag
+        if k == ticks.size - 1:
+            break
+        plant.hold = (tick, held, lag, control.current_lag_s)
+        _, y, nfev, njev = _integrate_continuous(plant, (tick, ticks[k + 1]), states[k], None, settings, atol)
+        states[k + 1] = y[-1]
+        evaluations, jacobians = evaluations + nfev, jacobians + njev
+        period = ticks[k + 1] - tick
+        decay = math.exp(-period / control.current_lag_s) if control.current_lag_s > 0 else 0.0
+        lag = held + (lag - held) * decay
+    plant.hold = None
+    return states, held_at, lag_at, evaluations, jacobians
+
+
 def simulate(
     machine: Machine,
     task: TaskMotion,
@@ -166,42 +163,61 @@ def simulate(
     gains: Gains | None = None,
     drive: DriveParameters | None = None,
     friction: Friction | None = None,
+    engine: str = "compiled",
+    control: ControlSettings | None = None,
     integrator: IntegratorSettings | None = None,
+    substeps: int | None = None,
+    sample_times: np.ndarray | None = None,
 ) -> SimulationResult:
     """Simulate ``task`` under ``controller`` with the given motors (their envelopes saturate the torque).
 
-    ``friction`` is off or the smooth rule (default: ``Friction.smooth()``); the sign rule has no
-    forward dynamics.
+    ``engine``: "compiled" (fixed-step RK4 in C, ``substeps`` per control period, default: what
+    the stiffness needs) or "scipy" (``integrator``'s adaptive solver, the reference; its
+    continuous samples at ``sample_times``, default the task's). ``control``: the drive's loop,
+    discrete at 1 kHz by default. ``friction`` is off or the smooth rule (default:
+    ``Friction.smooth()``); the sign rule has no forward dynamics.
     """
     friction = friction or Friction.smooth()
     if len(motors) != 6:
         raise ValueError(f"a simulation needs 6 motors, got {len(motors)}")
     gains = gains or Gains()
-    integrator = integrator or IntegratorSettings()
+    control = control or ControlSettings()
     drive = drive or DriveParameters.from_model(machine.model)
+    if engine == "compiled":
+        return simulate_compiled(
+            machine,
+            task,
+            motors,
+            controller=controller,
+            gains=gains,
+            drive=drive,
+            friction=friction,
+            control=control,
+            substeps=substeps,
+        )
+    if engine != "scipy":
+        raise ValueError(f"engine must be 'compiled' or 'scipy', got {engine!r}")
+    integrator = integrator or IntegratorSettings()
     reference = Reference.from_task(task)
     q0, qd0, _ = reference(reference.t[0])
     model = PlantModel(machine, drive, friction)
-    control = make_controller(controller, model, gains, q0, reference.payload_at(reference.t[0]))
-    plant = _Plant(model, reference, control, motors)
+    made = make_controller(controller, model, gains, q0, reference.payload_at(reference.t[0]))
+    plant = _Plant(model, reference, made, motors)
     atol = np.concatenate([np.full(6, integrator.atol_m), np.full(6, integrator.atol_rate)])
+    span = (reference.t[0], reference.t[-1])
     started = time.perf_counter()
-    solution = solve_ivp(
-        plant,
-        (reference.t[0], reference.t[-1]),
-        np.concatenate([q0, qd0]),
-        method=integrator.method,
-        t_eval=reference.t,
-        rtol=integrator.rtol,
-        atol=atol,
-        max_step=integrator.max_step_s,
-        vectorized=integrator.method in ("Radau", "BDF"),
-    )
+    if control.discrete:
+        t = tick_times(*span, control.period_s)
+        states, held_at, lag_at, evaluations, jacobians = _integrate_discrete(
+            plant, t, np.concatenate([q0, qd0]), control, integrator, atol
+        )
+    else:
+        times = reference.t if sample_times is None else np.asarray(sample_times, dtype=float)
+        t, states, evaluations, jacobians = _integrate_continuous(
+            plant, span, np.concatenate([q0, qd0]), times, integrator, atol
+        )
     wall = time.perf_counter() - started
-    if not solution.success:
-        raise SimulationError(f"the integrator stopped at t = {solution.t[-1]:.4f} s: {solution.message}")
-    t = solution.t
-    q, qd = solution.y[:6].T, solution.y[6:].T
+    q, qd = states[:, :6], states[:, 6:]
     references = [reference(ti) for ti in t]
     q_ref = np.array([r[0] for r in references])
     qd_ref = np.array([r[1] for r in references])
@@ -210,18 +226,17 @@ def simulate(
     limit = np.empty_like(q)
     speed = np.empty_like(q)
     for k, ti in enumerate(t):
+        if control.discrete:
+            plant.hold = (ti, held_at[k], lag_at[k], control.current_lag_s)
         _, _, c, ap, lim, sp = plant.loads(ti, q[k : k + 1], qd[k : k + 1])
         command[k], applied[k], limit[k], speed[k] = c[0], ap[0], lim[0], sp[0]
-    actual = machine.direct_kinematics(q, check=False)
-    wanted = machine.direct_kinematics(q_ref, check=False)
-    tcp_error = np.linalg.norm(actual.vector("tcp_") - wanted.vector("tcp_"), axis=1)
-    relative = np.einsum("nji,njk->nik", wanted.rotation(), actual.rotation())
-    skew = relative - relative.transpose(0, 2, 1)
-    sin_angle = 0.5 * np.linalg.norm(np.stack([skew[:, 2, 1], skew[:, 0, 2], skew[:, 1, 0]], axis=1), axis=1)
-    cos_angle = 0.5 * (np.trace(relative, axis1=1, axis2=2) - 1.0)
+        if control.discrete:
+            command[k] = held_at[k]
+    plant.hold = None
+    tcp_error, orientation_error = tracking_errors(machine, q, q_ref)
     return SimulationResult(
         task=task,
-        controller=control.describe(),
+        controller=made.describe(),
         t=t,
         q=q,
         qd=qd,
@@ -232,15 +247,17 @@ def simulate(
         torque_limit_nm=limit,
         motor_speed_rad_s=speed,
         tcp_error_m=tcp_error,
-        orientation_error_rad=np.arctan2(sin_angle, cos_angle),
+        orientation_error_rad=orientation_error,
         integrator={
+            "engine": "scipy",
             "method": integrator.method,
+            **control.describe(),
             "rtol": integrator.rtol,
             "atol_m_or_rad": integrator.atol_m,
             "atol_rate": integrator.atol_rate,
             "max_step_s": integrator.max_step_s,
-            "rhs_evaluations": int(solution.nfev),
-            "jacobian_evaluations": int(getattr(solution, "njev", 0)),
+            "rhs_evaluations": evaluations,
+            "jacobian_evaluations": jacobians,
             "friction": "smooth: Mt0 w / sqrt(w^2 + v^2)" if friction.mode == "smooth" else friction.mode,
             "friction_speed_scale_rad_s": friction.speed_scale_rad_s,
         },

@@ -1,0 +1,399 @@
+/* The closed-loop simulation engine: N simulations of one task in lockstep, no Python per step.
+ *
+ * Shipped C (not generated): it calls a model library's batched kernels through function pointers
+ * (forward dynamics for the plant, motor torques for the model-based controllers, direct kinematics
+ * for the TCP error), so one engine serves every generated model. State and work arrays are laid
+ * out as the kernels read them: element j of simulation i at [j * n + i] (simulations fastest).
+ *
+ * Per control period [t_k, t_k+1] (ticks given by the caller) the plant is integrated by
+ * `substeps` classical Runge-Kutta (RK4) steps. The controller runs either
+ *  - discrete: once per tick from the state sampled at t_k; its command acts from t_k+delay and
+ *    is held (zero-order hold) over the period, through an optional first-order current-loop lag
+ *    solved exactly (the held command is constant over the period), or
+ *  - continuous: at every Runge-Kutta stage from the stage's state and reference.
+ * The torque the plant receives is the command (or the lag's output) clipped to each motor's
+ * peak torque at its instantaneous speed (a piecewise-linear curve, 0 beyond its last speed).
+ *
+ * The reference (q, qd, qdd) and the controller's nominal payload come sampled on the stage grid:
+ * index 2 (k substeps + s) + {0, 1, 2} is the start, the middle and the end of substep s of
+ * period k.
+ */
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SS_EXPORT __attribute__((visibility("default")))
+
+typedef int (*ss_batch_fn)(const double* const* in, const long* in_sample_stride, const long* in_elem_stride,
+                           double* out, long out_sample_stride, long out_elem_stride, long n);
+
+enum { SS_PD = 0, SS_PD_FF = 1, SS_COMPUTED_TORQUE = 2, SS_UNPOWERED = 3 };
+
+/* Mirrored field for field by servosizer.runtime.closed_loop.SimulationInputs (ctypes). */
+typedef struct {
+  ss_batch_fn forward_dynamics;  /* (q, qd, torque, drive, friction) -> qdd */
+  ss_batch_fn motor_torques;     /* (q, qd, qdd, drive, friction) -> the six motor torques */
+  ss_batch_fn direct_kinematics; /* q -> ..., the TCP position among its outputs */
+  long dk_outputs;               /* outputs of direct_kinematics */
+  long dk_tcp[3];                /* the indices of tcp_x, tcp_y, tcp_z among them */
+  long n;                        /* simulations */
+  long ticks;                    /* control periods */
+  long substeps;                 /* RK4 steps per period */
+  int discrete;                  /* 1: the controller at the ticks, held; 0: at every stage */
+  int delay;                     /* discrete: periods between a sample and its command (0 or 1) */
+  const double* tick_s;          /* ticks + 1 times (s) */
+  const double* q_ref;           /* stage grid x 6, row-major */
+  const double* qd_ref;
+  const double* qdd_ref;
+  const double* payload_ref_kg;  /* stage grid: the task's payload */
+  const double* tcp_ref_m;       /* (ticks + 1) x 3: the reference's TCP position at the ticks */
+  const int* controller;         /* n: SS_PD, SS_PD_FF, SS_COMPUTED_TORQUE or SS_UNPOWERED */
+  const double* kp;              /* 6 x n: N m/rad on motor angles (PD), 1/s^2 (computed torque) */
+  const double* kd;              /* 6 x n: N m s/rad (PD), 1/s (computed torque) */
+  const double* motor_from_actuator; /* 36 x n: row-major 6 x 6 per simulation */
+  const double* plant_drive;     /* 28 x n: the plant's drive block */
+  const double* plant_payload_kg;/* n: the plant's payload, NaN for the task's */
+  const double* plant_friction;  /* 2 x n */
+  const double* model_drive;     /* 28 x n: the controller's model (its payload: the task's) */
+  const double* model_friction;  /* 2 x n */
+  const double* current_lag_s;   /* n: the current loop's time constant, 0 for none */
+  long curve_points;             /* points per peak curve */
+  const double* curve_speed_rad_s; /* n x 6 x curve_points, increasing */
+  const double* curve_torque_nm;   /* n x 6 x curve_points */
+  const int* saturate;           /* n: 0 applies the command unclipped */
+  const double* q0;              /* 6 x n */
+  const double* qd0;             /* 6 x n */
+  /* outputs */
+  double* history;               /* NULL, or (ticks + 1) x 6 fields x 6 x n, fields: q, qd, command,
+                                    torque, limit, motor speed */
+  double* tcp_error_peak_m;      /* n */
+  double* tcp_error_square_integral; /* n: trapezoid of |e|^2 over the ticks (m^2 s) */
+  double* saturated_s;           /* 6 x n: trapezoid of |target| > limit over the ticks */
+  double* torque_peak_nm;        /* 6 x n: the largest |torque| at the ticks */
+  long* failed_tick;             /* n: -1, or the period in which the state left the workspace */
+  long evaluations;              /* out: forward-dynamics evaluations per simulation */
+} ss_simulation;
+
+typedef struct {
+  long n;
+  double* y;       /* 12 x n: q then qd */
+  double* stage;   /* 12 x n: a stage's state */
+  double* k[4];    /* 12 x n: the stages' derivatives */
+  double* target;  /* 6 x n: the torque asked of the motors (command or lag output) */
+  double* torque;  /* 6 x n: after the clip */
+  double* limit;   /* 6 x n */
+  double* speed;   /* 6 x n: motor speeds */
+  double* held;    /* 6 x n: the discrete command in force */
+  double* pending; /* 6 x n: the command computed at the last tick (delay 1) */
+  double* lag;     /* 6 x n: the current loop's output at the last tick */
+  double* u;       /* 6 x n: the model-torque call's acceleration (computed torque) */
+  double* mq;      /* 12 x n: the model-torque call's q, qd */
+  double* model_t; /* 6 x n: its output */
+  double* computed;/* 6 x n: the discrete controller's command at this tick */
+  double* pdrive;  /* 28 x n */
+  double* mdrive;  /* 28 x n */
+  double* dk;      /* dk_outputs x n */
+  double* e_prev;  /* n: |e|^2 at the last tick */
+  double* s_prev;  /* 6 x n: saturated at the last tick */
+  int any_model;   /* some simulation calls the model torques */
+} ss_work;
+
+static int call(ss_batch_fn f, const double* const* in, const long* ss, const long* es, double* out, long n) {
+  return f(in, ss, es, out, 1, n, n);
+}
+
+static double peak_at(const ss_simulation* s, long i, int j, double speed) {
+  const long p = s->curve_points;
+  const double* v = s->curve_speed_rad_s + (i * 6 + j) * p;
+  const double* t = s->curve_torque_nm + (i * 6 + j) * p;
+  const double w = fabs(speed);
+  if (w > v[p - 1] * (1.0 + 1e-12)) return 0.0;
+  if (w <= v[0]) return t[0];
+  for (long m = 1; m < p; ++m)
+    if (w <= v[m]) return t[m - 1] + (t[m] - t[m - 1]) * (w - v[m - 1]) / (v[m] - v[m - 1]);
+  return t[p - 1];
+}
+
+/* The motor speeds of state x (12 x n). */
+static void motor_speeds(const ss_simulation* s, ss_work* w, const double* x) {
+  const long n = s->n;
+  for (long i = 0; i < n; ++i)
+    for (int r = 0; r < 6; ++r) {
+      double acc = 0.0;
+      for (int c = 0; c < 6; ++c) acc += s->motor_from_actuator[(r * 6 + c) * n + i] * x[(6 + c) * n + i];
+      w->speed[r * n + i] = acc;
+    }
+}
+
+/* The controller's command (6 x n) for state x at stage-grid index g. */
+static int control(const ss_simulation* s, ss_work* w, const double* x, long g, double* command) {
+  const long n = s->n;
+  const double* qr = s->q_ref + 6 * g;
+  const double* qdr = s->qd_ref + 6 * g;
+  const double* qddr = s->qdd_ref + 6 * g;
+  if (w->any_model) {
+    for (long i = 0; i < n; ++i) {
+      const int ct = s->controller[i] == SS_COMPUTED_TORQUE;
+      for (int j = 0; j < 6; ++j) {
+        const double q = x[j * n + i], qd = x[(6 + j) * n + i];
+        const double kp = s->kp[j * n + i], kd = s->kd[j * n + i];
+        w->mq[j * n + i] = ct ? q : qr[j];
+        w->mq[(6 + j) * n + i] = ct ? qd : qdr[j];
+        w->u[j * n + i] = ct ? qddr[j] + kd * (qdr[j] - qd) + kp * (qr[j] - q) : qddr[j];
+      }
+      w->mdrive[i] = s->payload_ref_kg[g];
+    }
+    const double* in[5] = {w->mq, w->mq + 6 * n, w->u, w->mdrive, s->model_friction};
+    const long ss[5] = {1, 1, 1, 1, 1};
+    const long es[5] = {n, n, n, n, n};
+    if (call(s->motor_torques, in, ss, es, w->model_t, n)) return 1;
+  }
+  for (long i = 0; i < n; ++i) {
+    const int kind = s->controller[i];
+    if (kind == SS_COMPUTED_TORQUE) {
+      for (int j = 0; j < 6; ++j) command[j * n + i] = w->model_t[j * n + i];
+      continue;
+    }
+    if (kind == SS_UNPOWERED) {
+      for (int j = 0; j < 6; ++j) command[j * n + i] = 0.0;
+      continue;
+    }
+    double e[6], ed[6];
+    for (int j = 0; j < 6; ++j) {
+      e[j] = qr[j] - x[j * n + i];
+      ed[j] = qdr[j] - x[(6 + j) * n + i];
+    }
+    for (int r = 0; r < 6; ++r) {
+      double em = 0.0, edm = 0.0;
+      for (int c = 0; c < 6; ++c) {
+        const double g_rc = s->motor_from_actuator[(r * 6 + c) * n + i];
+        em += g_rc * e[c];
+        edm += g_rc * ed[c];
+      }
+      const double pd = s->kp[r * n + i] * em + s->kd[r * n + i] * edm;
+      command[r * n + i] = kind == SS_PD_FF ? w->model_t[r * n + i] + pd : pd;
+    }
+  }
+  return 0;
+}
+
+/* The torque limit and the clipped torque for the target, at the motor speeds in w->speed. */
+static void saturate(const ss_simulation* s, ss_work* w) {
+  const long n = s->n;
+  for (long i = 0; i < n; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double limit = peak_at(s, i, j, w->speed[j * n + i]);
+      const double t = w->target[j * n + i];
+      w->limit[j * n + i] = limit;
+      w->torque[j * n + i] = s->saturate[i] ? (t > limit ? limit : (t < -limit ? -limit : t)) : t;
+    }
+}
+
+/* The lag's output dt after the tick, toward the held command. */
+static void lagged(const ss_simulation* s, ss_work* w, double dt) {
+  const long n = s->n;
+  for (long i = 0; i < n; ++i) {
+    const double tau = s->current_lag_s[i];
+    const double decay = tau > 0.0 ? exp(-dt / tau) : 0.0;
+    for (int j = 0; j < 6; ++j) {
+      const double c = w->held[j * n + i];
+      w->target[j * n + i] = c + (w->lag[j * n + i] - c) * decay;
+    }
+  }
+}
+
+/* dx = f(x) at stage-grid index g, dt after the tick. */
+static int derivative(const ss_simulation* s, ss_work* w, const double* x, long g, double dt, double* dx) {
+  const long n = s->n;
+  motor_speeds(s, w, x);
+  if (s->discrete) {
+    lagged(s, w, dt);
+  } else if (control(s, w, x, g, w->target)) {
+    return 1;
+  }
+  saturate(s, w);
+  for (long i = 0; i < n; ++i) {
+    const double p = s->plant_payload_kg[i];
+    w->pdrive[i] = isnan(p) ? s->payload_ref_kg[g] : p;
+  }
+  const double* in[5] = {x, x + 6 * n, w->torque, w->pdrive, s->plant_friction};
+  const long ss[5] = {1, 1, 1, 1, 1};
+  const long es[5] = {n, n, n, n, n};
+  if (call(s->forward_dynamics, in, ss, es, dx + 6 * n, n)) return 1;
+  memcpy(dx, x + 6 * n, sizeof(double) * 6 * n);
+  return 0;
+}
+
+/* The figures at tick k: errors, saturation, peaks, and the history row. */
+static int record(const ss_simulation* s, ss_work* w, long k) {
+  const long n = s->n;
+  const double* in[1] = {w->y};
+  const long ss[1] = {1};
+  const long es[1] = {n};
+  if (call(s->direct_kinematics, in, ss, es, w->dk, n)) return 1;
+  const double* ref = s->tcp_ref_m + 3 * k;
+  const double h = k > 0 ? s->tick_s[k] - s->tick_s[k - 1] : 0.0;
+  for (long i = 0; i < n; ++i) {
+    if (s->failed_tick[i] >= 0) continue;
+    double e2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = w->dk[s->dk_tcp[a] * n + i] - ref[a];
+      e2 += d * d;
+    }
+    const double e = sqrt(e2);
+    if (!(e <= s->tcp_error_peak_m[i])) s->tcp_error_peak_m[i] = e;
+    if (k > 0) s->tcp_error_square_integral[i] += 0.5 * h * (w->e_prev[i] + e2);
+    w->e_prev[i] = e2;
+    for (int j = 0; j < 6; ++j) {
+      const double limit = w->limit[j * n + i];
+      const double sat = fabs(w->target[j * n + i]) > limit * (1.0 + 1e-12) ? 1.0 : 0.0;
+      if (k > 0) s->saturated_s[j * n + i] += 0.5 * h * (w->s_prev[j * n + i] + sat);
+      w->s_prev[j * n + i] = sat;
+      const double t = fabs(w->torque[j * n + i]);
+      if (t > s->torque_peak_nm[j * n + i]) s->torque_peak_nm[j * n + i] = t;
+    }
+  }
+  if (s->history) {
+    double* row = s->history + k * 36 * n;
+    memcpy(row, w->y, sizeof(double) * 12 * n);
+    memcpy(row + 12 * n, s->discrete ? w->held : w->target, sizeof(double) * 6 * n);
+    memcpy(row + 18 * n, w->torque, sizeof(double) * 6 * n);
+    memcpy(row + 24 * n, w->limit, sizeof(double) * 6 * n);
+    memcpy(row + 30 * n, w->speed, sizeof(double) * 6 * n);
+  }
+  return 0;
+}
+
+/* The figures at the tick: the target there (discrete: the current loop's output as the period
+ * starts, the held command itself without a lag; continuous: the controller's), the clip, and the
+ * record. */
+static int at_tick(const ss_simulation* s, ss_work* w, long k) {
+  motor_speeds(s, w, w->y);
+  if (s->discrete) {
+    lagged(s, w, 0.0);
+  } else if (control(s, w, w->y, 2 * k * s->substeps, w->target)) {
+    return 1;
+  }
+  saturate(s, w);
+  return record(s, w, k);
+}
+
+/* A non-finite derivative marks its simulation failed in period k; it is then held still. */
+static void quarantine(const ss_simulation* s, const double* dx, long k) {
+  const long n = s->n;
+  for (long i = 0; i < n; ++i) {
+    int bad = 0;
+    for (int j = 0; j < 12; ++j) bad |= !isfinite(dx[j * n + i]);
+    if (bad && s->failed_tick[i] < 0) s->failed_tick[i] = k;
+  }
+}
+
+static int step(const ss_simulation* s, ss_work* w, long k, long sub, double h, double t_in_period) {
+  const long n = s->n, m = 12 * n;
+  const long g = 2 * (k * s->substeps + sub);
+  double *y = w->y, *x = w->stage;
+  if (derivative(s, w, y, g, t_in_period, w->k[0])) return 1;
+  for (long e = 0; e < m; ++e) x[e] = y[e] + 0.5 * h * w->k[0][e];
+  if (derivative(s, w, x, g + 1, t_in_period + 0.5 * h, w->k[1])) return 1;
+  for (long e = 0; e < m; ++e) x[e] = y[e] + 0.5 * h * w->k[1][e];
+  if (derivative(s, w, x, g + 1, t_in_period + 0.5 * h, w->k[2])) return 1;
+  for (long e = 0; e < m; ++e) x[e] = y[e] + h * w->k[2][e];
+  if (derivative(s, w, x, g + 2, t_in_period + h, w->k[3])) return 1;
+  for (int r = 0; r < 4; ++r) quarantine(s, w->k[r], k);
+  for (long j = 0; j < 12; ++j)
+    for (long i = 0; i < n; ++i) {
+      const long e = j * n + i;
+      if (s->failed_tick[i] < 0)
+        y[e] += h / 6.0 * (w->k[0][e] + 2.0 * w->k[1][e] + 2.0 * w->k[2][e] + w->k[3][e]);
+    }
+  return 0;
+}
+
+static double* take(double** cursor, long count) {
+  double* p = *cursor;
+  *cursor += count;
+  return p;
+}
+
+/* Runs the simulations; returns 0, 1 when a kernel cannot allocate, 2 when this one cannot. */
+SS_EXPORT int ss_simulate(ss_simulation* s) {
+  const long n = s->n;
+  /* y, stage and four stages (12 x n); eleven 6 x n buffers; mq; two drive blocks; dk; e_prev */
+  const long doubles = n * (12 * 6 + 6 * 11 + 12 + 28 * 2 + s->dk_outputs + 1);
+  double* memory = (double*)calloc((size_t)doubles, sizeof(double));
+  if (!memory) return 2;
+  double* cursor = memory;
+  ss_work w;
+  w.n = n;
+  w.y = take(&cursor, 12 * n);
+  w.stage = take(&cursor, 12 * n);
+  for (int r = 0; r < 4; ++r) w.k[r] = take(&cursor, 12 * n);
+  w.target = take(&cursor, 6 * n);
+  w.torque = take(&cursor, 6 * n);
+  w.limit = take(&cursor, 6 * n);
+  w.speed = take(&cursor, 6 * n);
+  w.held = take(&cursor, 6 * n);
+  w.pending = take(&cursor, 6 * n);
+  w.lag = take(&cursor, 6 * n);
+  w.u = take(&cursor, 6 * n);
+  w.model_t = take(&cursor, 6 * n);
+  w.computed = take(&cursor, 6 * n);
+  w.s_prev = take(&cursor, 6 * n);
+  w.mq = take(&cursor, 12 * n);
+  w.pdrive = take(&cursor, 28 * n);
+  w.mdrive = take(&cursor, 28 * n);
+  w.dk = take(&cursor, s->dk_outputs * n);
+  w.e_prev = take(&cursor, n);
+  memcpy(w.pdrive, s->plant_drive, sizeof(double) * 28 * n);
+  memcpy(w.mdrive, s->model_drive, sizeof(double) * 28 * n);
+  memcpy(w.y, s->q0, sizeof(double) * 6 * n);
+  memcpy(w.y + 6 * n, s->qd0, sizeof(double) * 6 * n);
+  w.any_model = 0;
+  for (long i = 0; i < n; ++i) {
+    w.any_model |= s->controller[i] == SS_COMPUTED_TORQUE || s->controller[i] == SS_PD_FF;
+    s->failed_tick[i] = -1;
+    s->tcp_error_peak_m[i] = 0.0;
+    s->tcp_error_square_integral[i] = 0.0;
+  }
+  for (long e = 0; e < 6 * n; ++e) s->saturated_s[e] = s->torque_peak_nm[e] = 0.0;
+  s->evaluations = 0;
+  int status = 0;
+  for (long k = 0; k <= s->ticks && !status; ++k) {
+    if (s->discrete) {
+      /* The sample at t_k gives the command u_k; the one in force over period k is u_(k-delay)
+       * (u_-1 = u_0: the loop was holding the start before the task began). */
+      if (control(s, &w, w.y, 2 * k * s->substeps, w.computed)) {
+        status = 1;
+        break;
+      }
+      if (k == 0) {
+        memcpy(w.pending, w.computed, sizeof(double) * 6 * n);
+        memcpy(w.lag, w.computed, sizeof(double) * 6 * n);
+      }
+      memcpy(w.held, s->delay ? w.pending : w.computed, sizeof(double) * 6 * n);
+      memcpy(w.pending, w.computed, sizeof(double) * 6 * n);
+    }
+    if (at_tick(s, &w, k)) {
+      status = 1;
+      break;
+    }
+    if (k == s->ticks) break;
+    const double period = s->tick_s[k + 1] - s->tick_s[k];
+    const double h = period / (double)s->substeps;
+    for (long sub = 0; sub < s->substeps && !status; ++sub) status = step(s, &w, k, sub, h, sub * h);
+    if (s->discrete) {
+      for (long i = 0; i < n; ++i) {
+        const double tau = s->current_lag_s[i];
+        const double decay = tau > 0.0 ? exp(-period / tau) : 0.0;
+        for (int j = 0; j < 6; ++j) {
+          const double c = w.held[j * n + i];
+          w.lag[j * n + i] = c + (w.lag[j * n + i] - c) * decay;
+        }
+      }
+    }
+    s->evaluations += 4 * s->substeps;
+  }
+  free(memory);
+  return status;
+}

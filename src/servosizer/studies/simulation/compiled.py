@@ -1,0 +1,359 @@
+"""The compiled engine's side of a simulation: the grid, the cases' arrays, and the results.
+
+A simulation is one lane of :func:`servosizer.runtime.closed_loop.run_engine`; a batch is many
+lanes of the same task in lockstep, each with its own controller, gains, payload, friction and
+motors. The plant is integrated by classical RK4 over each control period, in as many substeps as
+the stiffest part needs: the smooth friction near rest (a viscous slope Mt0 / v on a motor of
+inertia J, the rate Mt0 / (v J)) and, with continuous control, the servo (2 zeta w + w). The
+substep h keeps h times that rate at or below ``STIFFNESS_PER_SUBSTEP`` (docs/simulation.md
+gives the error this leaves).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from servosizer.motion.task_motion import TaskMotion
+from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machine
+from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, EngineResult, Grid, run_engine
+from servosizer.sizing.catalog import Motor
+
+from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
+from .controllers import Gains, PlantModel, make_controller
+
+#: h x (the stiffest rate) per RK4 substep: RK4's amplification there is 0.375 against exp(-1) = 0.368.
+STIFFNESS_PER_SUBSTEP = 1.0
+
+
+@dataclass(frozen=True)
+class Case:
+    """One simulation of a batch; None keeps the nominal value (the command's)."""
+
+    controller: str | None = None
+    bandwidth_hz: float | None = None
+    damping: float | None = None
+    payload_kg: float | None = None  # the payload the plant carries (the controller assumes the task's)
+    friction_speed_scale_rad_s: float | None = None  # the plant's smooth friction; 0: none
+    motors: tuple[str, ...] | None = None
+
+
+@dataclass
+class Nominal:
+    """What every case starts from: the controller, gains, motors, drive and friction of the command."""
+
+    controller: str
+    gains: Gains
+    motors: list[Motor]
+    drive: DriveParameters
+    friction: Friction
+
+
+def tick_times(t_start: float, t_end: float, period_s: float) -> np.ndarray:
+    """Ticks every period from the start; the last period ends at the task's end (it may be shorter)."""
+    count = max(1, math.ceil((t_end - t_start) / period_s - 1e-9))
+    ticks = t_start + period_s * np.arange(count + 1)
+    ticks[-1] = t_end
+    return ticks
+
+
+def make_grid(machine: Machine, reference: Reference, ticks: np.ndarray, substeps: int) -> Grid:
+    """The reference sampled on the stage grid of these ticks."""
+    times = Grid.stage_times(ticks, substeps)
+    q_ref = reference.position(times)
+    wanted = machine.direct_kinematics(reference.position(ticks), check=False)
+    return Grid(
+        tick_s=ticks,
+        substeps=substeps,
+        q_ref=q_ref,
+        qd_ref=reference.position(times, 1),
+        qdd_ref=reference.position(times, 2),
+        payload_kg=reference.payloads_at(times).astype(float),
+        tcp_ref_m=wanted.vector("tcp_"),
+    )
+
+
+def friction_rate_per_s(machine: Machine, drive: DriveParameters, friction: Friction, q0: np.ndarray) -> float:
+    """The smooth friction's fastest rate near rest, max over motors of Mt0 / (v J) (1/s)."""
+    if friction.mode != "smooth":
+        return 0.0
+    options = DynamicsOptions(drive=drive, friction=Friction.off())
+    inertia = np.diag(machine.inertia_matrix(q0[None, :], options, coordinates="motor")[0])
+    return float(np.max(np.asarray(drive.friction_torque_nm) / friction.speed_scale_rad_s / inertia))
+
+
+def substeps_for(rate_per_s: float, period_s: float) -> int:
+    """RK4 substeps per control period for this stiffest rate."""
+    return max(1, math.ceil(period_s * rate_per_s / STIFFNESS_PER_SUBSTEP - 1e-12))
+
+
+def peak_curves(motors_per_case: list[list[Motor]]) -> tuple[np.ndarray, np.ndarray]:
+    """(n, 6, points) speeds (rad/s) and peak torques (N·m), padded with each curve's last point."""
+    curves = [[m.peak_curve for m in motors] for motors in motors_per_case]
+    points = max(c.speed_rad_s.size for row in curves for c in row)
+    speed = np.empty((len(curves), 6, points))
+    torque = np.empty_like(speed)
+    for i, row in enumerate(curves):
+        for k, curve in enumerate(row):
+            m = curve.speed_rad_s.size
+            speed[i, k, :m], torque[i, k, :m] = curve.speed_rad_s, curve.torque_nm
+            speed[i, k, m:], torque[i, k, m:] = curve.speed_rad_s[-1], curve.torque_nm[-1]
+    return speed, torque
+
+
+def _friction_block(friction: Friction) -> np.ndarray:
+    return np.array([0.0 if friction.mode == "off" else 1.0, friction.speed_scale_rad_s])
+
+
+def _rotor_swap(drive: DriveParameters, nominal: list[Motor], motors: list[Motor]) -> DriveParameters:
+    rotors = np.asarray(drive.rotor_inertia_kg_m2) + np.array(
+        [b.rotor_inertia_kg_m2 - a.rotor_inertia_kg_m2 for a, b in zip(nominal, motors, strict=True)]
+    )
+    return drive.with_(rotor_inertia_kg_m2=tuple(rotors))
+
+
+@dataclass
+class _Lane:
+    controller: int
+    kp: np.ndarray
+    kd: np.ndarray
+    drive: DriveParameters
+    motors: list[Motor]
+    plant_payload_kg: float
+    plant_friction: Friction
+    rate_per_s: float
+    describe: dict[str, object]
+
+
+def _lanes(
+    machine: Machine,
+    reference: Reference,
+    nominal: Nominal,
+    cases: list[Case],
+    catalog: dict[str, Motor] | None,
+    control: ControlSettings,
+) -> list[_Lane]:
+    """Each case's controller, gains, drive and plant, from the nominal where the case is silent."""
+    q0 = reference.position(reference.t[0])
+    payload0 = reference.payload_at(reference.t[0])
+    lanes = []
+    drives: dict[tuple[str, ...], tuple[DriveParameters, list[Motor]]] = {}
+    controllers: dict[tuple, object] = {}
+    rates: dict[tuple, float] = {}
+    for index, case in enumerate(cases):
+        names = case.motors or tuple(m.name for m in nominal.motors)
+        if names not in drives:
+            if case.motors is None:
+                drives[names] = (nominal.drive, nominal.motors)
+            else:
+                if catalog is None:
+                    raise ValueError(f"case {index}: motors need a catalog")
+                try:
+                    motors = [catalog[name] for name in names]
+                except KeyError as error:
+                    raise ValueError(f"case {index}: motors: {error.args[0]}") from None
+                drives[names] = (_rotor_swap(nominal.drive, nominal.motors, motors), motors)
+        drive, motors = drives[names]
+        kind = case.controller or nominal.controller
+        if kind not in CONTROLLER_CODES:
+            raise ValueError(f"case {index}: controller must be one of {sorted(CONTROLLER_CODES)}, got {kind!r}")
+        gains = Gains(
+            nominal.gains.bandwidth_hz if case.bandwidth_hz is None else case.bandwidth_hz,
+            nominal.gains.damping if case.damping is None else case.damping,
+        )
+        key = (kind, gains, names)
+        if kind == "unpowered":
+            kp = kd = np.zeros(6)
+            describe: dict[str, object] = {"controller": kind}
+        else:
+            if key not in controllers:
+                model = PlantModel(machine, drive, nominal.friction)
+                controllers[key] = make_controller(kind, model, gains, q0, payload0)
+            made = controllers[key]
+            kp, kd = made.engine_gains()  # type: ignore[attr-defined]
+            describe = made.describe()  # type: ignore[attr-defined]
+        if case.friction_speed_scale_rad_s is None:
+            plant_friction = nominal.friction
+        else:
+            plant_friction = Friction.from_speed_scale(case.friction_speed_scale_rad_s, zero_means="off")
+        if case.payload_kg is not None and not (case.payload_kg >= 0 and math.isfinite(case.payload_kg)):
+            raise ValueError(f"case {index}: payload_kg must be finite and >= 0, got {case.payload_kg}")
+        rate_key = (names, plant_friction)
+        if rate_key not in rates:
+            rates[rate_key] = friction_rate_per_s(machine, drive, plant_friction, q0)
+        rate = rates[rate_key]
+        if not control.discrete and kind != "unpowered":
+            rate += (2.0 * gains.damping + 1.0) * gains.omega_rad_s
+        lanes.append(
+            _Lane(
+                CONTROLLER_CODES[kind],
+                kp,
+                kd,
+                drive,
+                motors,
+                math.nan if case.payload_kg is None else float(case.payload_kg),
+                plant_friction,
+                rate,
+                describe,
+            )
+        )
+    return lanes
+
+
+def _cases_arrays(
+    machine: Machine, reference: Reference, lanes: list[_Lane], nominal: Nominal, control: ControlSettings
+) -> Cases:
+    n = len(lanes)
+    q0, qd0 = reference.position(reference.t[0]), reference.position(reference.t[0], 1)
+    speed, torque = peak_curves([lane.motors for lane in lanes])
+    model_friction = _friction_block(nominal.friction)
+    return Cases(
+        controller=np.array([lane.controller for lane in lanes], dtype=np.int32),
+        kp=np.array([lane.kp for lane in lanes]),
+        kd=np.array([lane.kd for lane in lanes]),
+        motor_from_actuator=np.array([np.linalg.inv(lane.drive.actuator_from_motor()) for lane in lanes]),
+        plant_drive=np.array([lane.drive.vector() for lane in lanes]),
+        plant_payload_kg=np.array([lane.plant_payload_kg for lane in lanes]),
+        plant_friction=np.array([_friction_block(lane.plant_friction) for lane in lanes]),
+        model_drive=np.array([lane.drive.vector() for lane in lanes]),
+        model_friction=np.tile(model_friction, (n, 1)),
+        current_lag_s=np.full(n, control.current_lag_s if control.discrete else 0.0),
+        curve_speed_rad_s=speed,
+        curve_torque_nm=torque,
+        saturate=np.ones(n, dtype=np.int32),
+        q0=np.tile(q0, (n, 1)),
+        qd0=np.tile(qd0, (n, 1)),
+    )
+
+
+@dataclass
+class BatchRun:
+    """A batch's engine results, per case, with the substeps each case ran at."""
+
+    result: EngineResult
+    substeps: np.ndarray  # (n,)
+    ticks: np.ndarray
+    lanes: list[_Lane]
+    wall_time_s: float
+
+    def duration_s(self) -> float:
+        return float(self.ticks[-1] - self.ticks[0])
+
+
+def run_cases(
+    machine: Machine,
+    task: TaskMotion,
+    nominal: Nominal,
+    cases: list[Case],
+    control: ControlSettings,
+    *,
+    catalog: dict[str, Motor] | None = None,
+    substeps: int | None = None,
+    history: bool = False,
+    threads: int | None = None,
+) -> BatchRun:
+    """Every case over ``task`` on the compiled engine; cases that need the same substeps run in lockstep."""
+    if not cases:
+        raise ValueError("a batch needs at least one case")
+    reference = Reference.from_task(task)
+    lanes = _lanes(machine, reference, nominal, cases, catalog, control)
+    ticks = tick_times(reference.t[0], reference.t[-1], control.period_s)
+    per_case = np.array([substeps or substeps_for(lane.rate_per_s, control.period_s) for lane in lanes])
+    arrays = _cases_arrays(machine, reference, lanes, nominal, control)
+    n = len(lanes)
+    result = EngineResult(
+        history=None,
+        tcp_error_peak_m=np.zeros(n),
+        tcp_error_square_integral=np.zeros(n),
+        saturated_s=np.zeros((n, 6)),
+        torque_peak_nm=np.zeros((n, 6)),
+        failed_tick=np.full(n, -1),
+        evaluations=0,
+    )
+    wall = 0.0
+    for count in np.unique(per_case):
+        where = np.flatnonzero(per_case == count)
+        grid = make_grid(machine, reference, ticks, int(count))
+        subset = Cases(**{name: value[where] for name, value in vars(arrays).items()})
+        started = time.perf_counter()
+        part = run_engine(
+            machine.library,
+            grid,
+            subset,
+            discrete=control.discrete,
+            delay=control.delay_samples,
+            history=history,
+            threads=threads,
+        )
+        wall += time.perf_counter() - started
+        for name in ("tcp_error_peak_m", "tcp_error_square_integral", "saturated_s", "torque_peak_nm", "failed_tick"):
+            getattr(result, name)[where] = getattr(part, name)
+        if history:
+            if result.history is None:
+                result.history = {k: np.zeros((ticks.size, n, 6)) for k in part.history}  # type: ignore[union-attr]
+            for k, v in part.history.items():  # type: ignore[union-attr]
+                result.history[k][:, where] = v
+        result.evaluations = max(result.evaluations, part.evaluations)
+    return BatchRun(result, per_case, ticks, lanes, wall)
+
+
+def simulate_compiled(
+    machine: Machine,
+    task: TaskMotion,
+    motors: list[Motor],
+    *,
+    controller: str,
+    gains: Gains,
+    drive: DriveParameters,
+    friction: Friction,
+    control: ControlSettings,
+    substeps: int | None = None,
+) -> SimulationResult:
+    """One simulation on the compiled engine, with its history at every tick."""
+    nominal = Nominal(controller, gains, motors, drive, friction)
+    run = run_cases(machine, task, nominal, [Case()], control, substeps=substeps, history=True, threads=1)
+    history = run.result.history
+    assert history is not None
+    failed = int(run.result.failed_tick[0])
+    if failed >= 0:
+        raise SimulationError(
+            f"at t = {run.ticks[failed]:.4f} s the simulated state leaves the workspace (the loops cannot be "
+            f"closed): q = {np.round(history['q'][failed, 0], 5).tolist()}"
+        )
+    reference = Reference.from_task(task)
+    t = run.ticks
+    q = history["q"][:, 0]
+    q_ref = reference.position(t)
+    tcp_error, orientation_error = tracking_errors(machine, q, q_ref)
+    count = int(run.substeps[0])
+    return SimulationResult(
+        task=task,
+        controller=run.lanes[0].describe,
+        t=t,
+        q=q,
+        qd=history["qd"][:, 0],
+        q_ref=q_ref,
+        qd_ref=reference.position(t, 1),
+        torque_command_nm=history["command_nm"][:, 0],
+        torque_nm=history["torque_nm"][:, 0],
+        torque_limit_nm=history["limit_nm"][:, 0],
+        motor_speed_rad_s=history["motor_speed_rad_s"][:, 0],
+        tcp_error_m=tcp_error,
+        orientation_error_rad=orientation_error,
+        integrator={
+            "engine": "compiled",
+            "method": "RK4",
+            **control.describe(),
+            "substeps": count,
+            "step_s": control.period_s / count,
+            "stiffest_rate_per_s": run.lanes[0].rate_per_s,
+            "rhs_evaluations": run.result.evaluations,
+            "friction": "smooth: Mt0 w / sqrt(w^2 + v^2)" if friction.mode == "smooth" else friction.mode,
+            "friction_speed_scale_rad_s": friction.speed_scale_rad_s,
+        },
+        wall_time_s=run.wall_time_s,
+        motors=[m.name for m in motors],
+    )
