@@ -10,7 +10,7 @@ from rich.table import Table as RichTable
 
 from servosizer.io.toml_input import read_toml
 from servosizer.motion.path import first_linear_move
-from servosizer.report.bundle import optimization_files, simulation_files
+from servosizer.report.bundle import batch_files, optimization_files, simulation_files
 from servosizer.runtime import Friction
 from servosizer.sizing.selection import study_motors
 from servosizer.studies.optimize.geometry import DEFAULT_FREE, FREE_COORDINATES, GeometryError, geometry_study
@@ -18,7 +18,9 @@ from servosizer.studies.optimize.jerk_limited import DEFAULT_MAX_JERK_M_S3
 from servosizer.studies.optimize.studies import design_study, timing_study
 from servosizer.studies.optimize.timing import OptimizationError
 from servosizer.studies.simulation.controllers import Gains
-from servosizer.studies.simulation.simulate import IntegratorSettings, SimulationError, simulate
+from servosizer.studies.simulation.batch import CasesError, read_cases, run_batch
+from servosizer.studies.simulation.compiled import Nominal
+from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, SimulationError, simulate
 
 from .common import Study, model_source_text, motor_names, run_study
 from .options import (
@@ -52,14 +54,62 @@ from .options import (
 @motors_option("Six catalog motor names M1,...,M6 (default: the motors `size` chooses for these tasks).")
 @friction_speed_scale_option(0.5, "v of the smooth friction Mt0 w / sqrt(w^2 + v^2) (rad/s); 0 switches friction off.")
 @click.option(
+    "--engine",
+    type=click.Choice(["compiled", "scipy"]),
+    default="compiled",
+    show_default=True,
+    help="The compiled engine (fixed-step RK4 in C) or scipy's adaptive solver (the reference).",
+)
+@click.option(
+    "--control",
+    type=click.Choice(["discrete", "continuous"]),
+    default="discrete",
+    show_default=True,
+    help="The drive's loop: sampled, with delay and zero-order hold, or continuous.",
+)
+@click.option(
+    "--sample-rate-hz",
+    default=1000.0,
+    show_default=True,
+    type=POSITIVE,
+    help="Discrete control: the position/velocity loop's rate (also the compiled engine's grid).",
+)
+@click.option(
+    "--delay-samples", type=click.IntRange(0, 1), default=1, show_default=True, help="Discrete control: delay."
+)
+@click.option(
+    "--current-loop-hz",
+    type=POSITIVE,
+    default=None,
+    help="Discrete control: a first-order current-loop lag of this bandwidth (default: none).",
+)
+@click.option(
+    "--substeps",
+    type=click.IntRange(1, 1000),
+    default=None,
+    help="Compiled engine: RK4 steps per control period (default: what the stiffest rate needs).",
+)
+@click.option(
+    "--batch",
+    "batch_path",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="A cases CSV (columns controller, bandwidth_hz, damping, payload_kg, friction_speed_scale_rad_s, motors; "
+    "any optional): one compiled simulation per row, written to batch.parquet.",
+)
+@click.option(
     "--method",
     type=click.Choice(["Radau", "BDF", "LSODA", "DOP853", "RK45"]),
     default="Radau",
     show_default=True,
-    help="scipy integrator.",
+    help="scipy engine: the integrator.",
 )
 @click.option(
-    "--rtol", default=1e-8, show_default=True, type=FiniteNumber(above=0.0, at_most=0.1), help="Integrator rtol."
+    "--rtol",
+    default=1e-8,
+    show_default=True,
+    type=FiniteNumber(above=0.0, at_most=0.1),
+    help="scipy engine: the integrator's rtol.",
 )
 @out_dir_option("servosizer-simulation")
 @max_samples_option()
@@ -73,6 +123,13 @@ def simulate_command(
     catalog_path: str | None,
     motors: str | None,
     friction_speed_scale: float,
+    engine: str,
+    control: str,
+    sample_rate_hz: float,
+    delay_samples: int,
+    current_loop_hz: float | None,
+    substeps: int | None,
+    batch_path: str | None,
     method: str,
     rtol: float,
     out_dir: str,
@@ -81,18 +138,44 @@ def simulate_command(
     """Simulate the machine tracking the tasks under a controller, torques saturated by the motors.
 
     Writes report.html, figures/, summary.json (peak and RMS TCP tracking error in m, peak motor
-    torques, saturation time per motor) and samples.csv.
+    torques, saturation time per motor) and samples.csv; with --batch, batch.parquet (a row per
+    case), its figure, report.html and summary.json.
     """
     gains = Gains(bandwidth_hz, damping)
     settings = IntegratorSettings(method=method, rtol=rtol)
     friction = Friction.from_speed_scale(friction_speed_scale, zero_means="off")
+    try:
+        loop = ControlSettings(
+            discrete=control == "discrete",
+            sample_rate_hz=sample_rate_hz,
+            delay_samples=delay_samples,
+            current_loop_hz=current_loop_hz,
+        )
+    except ValueError as error:
+        raise click.UsageError(str(error)) from None
+    if batch_path is not None and engine != "compiled":
+        raise click.UsageError("--batch runs on the compiled engine: drop --engine scipy")
+    if substeps is not None and engine != "compiled":
+        raise click.UsageError("--substeps sets the compiled engine's step: drop --engine scipy")
 
     def body(study: Study) -> tuple[dict[str, bytes], dict[str, Any]]:
         study.say("choosing the motors")
         chosen, drive, motors_from = study_motors(study.machine, study.tasks, study.catalog, motor_names(motors))
+        if batch_path is not None:
+            by_name = {m.name: m for m in study.catalog.motors}
+            cases = read_cases(batch_path, set(by_name))
+            study.say(f"simulating {len(cases)} cases × {len(study.tasks)} tasks")
+            nominal = Nominal(controller, gains, chosen, drive, friction)
+            table = run_batch(
+                study.machine, study.tasks, nominal, cases, loop, by_name, substeps=substeps
+            )
+            study.say("drawing the figure")
+            sources = {**study.sources(motors_from), "cases": str(batch_path)}
+            described = {**loop.describe(), "substeps": substeps or "automatic", "friction": friction.describe()}
+            return batch_files(table, study.machine, sources, described)
         results = []
         for task in study.tasks:
-            study.say(f"simulating {task.name} ({task.duration_s:.2f} s)")
+            study.say(f"simulating {task.name} ({task.duration_s:.2f} s, {engine} engine)")
             results.append(
                 simulate(
                     study.machine,
@@ -102,16 +185,28 @@ def simulate_command(
                     gains=gains,
                     drive=drive,
                     friction=friction,
+                    engine=engine,
+                    control=loop,
                     integrator=settings,
+                    substeps=substeps,
                 )
             )
         study.say("drawing figures")
         return simulation_files(results, study.machine, study.sources(motors_from), drive)
 
     inputs = (model_path, code_dir, task_path, catalog_path, out_dir)
-    target, summary = run_study(*inputs, body, max_samples=max_samples, command="simulate", errors=(SimulationError,))
+    errors = (SimulationError, CasesError)
+    target, summary = run_study(*inputs, body, max_samples=max_samples, command="simulate", errors=errors)
     out = Console()
-    table = RichTable(title=f"simulation: {controller}, {bandwidth_hz:g} Hz", title_justify="left")
+    if batch_path is not None:
+        failed = summary["failed_cases"]
+        out.print(
+            f"{summary['cases']} cases × {summary['simulated_s_per_case']:.2f} simulated s in "
+            f"{summary['wall_time_s']:.2f} s; {len(failed)} left the workspace"
+        )
+        out.print(f"report: {target / 'report.html'} (batch.parquet, summary.json beside it)")
+        return
+    table = RichTable(title=f"simulation: {controller}, {bandwidth_hz:g} Hz, {engine} engine", title_justify="left")
     for column in ("task", "TCP err peak mm", "TCP err RMS mm", "saturated s (M1..M6)", "sim s / wall s"):
         table.add_column(column, justify="left" if column == "task" else "right")
     for record in summary["tasks"]:

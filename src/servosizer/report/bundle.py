@@ -93,6 +93,48 @@ def simulation_files(
     return files, summary
 
 
+def batch_files(
+    table, machine: Machine, sources: dict[str, str], settings: dict[str, Any]
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """A batch of simulations: batch.parquet (a row per case, in order), the figure of the errors
+    against the gains, report.html and summary.json."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from servosizer import __version__
+
+    from .simulation_figures import batch_figure
+    from .summary import model_record
+
+    figures_png = _render_figures({"batch": lambda: batch_figure(table.rows)}, None)
+    failed = [r for r in table.rows if r["failed"]]
+    finite = [r for r in table.rows if not r["failed"]]
+    best = sorted(finite, key=lambda r: r["tcp_error_peak_m"])[:10]
+    summary = {
+        "servosizer_version": __version__,
+        "model": model_record(machine, sources["model"]),
+        "task_file": sources["tasks"],
+        "motors_from": sources["motors"],
+        "cases_file": sources["cases"],
+        "cases": len(table.rows),
+        "failed_cases": [r["case"] for r in failed],
+        "settings": settings,
+        "simulated_s_per_case": table.simulated_s,
+        "steps_per_case": table.steps_per_case,
+        "wall_time_s": table.wall_time_s,
+        "best_cases": [{k: r[k] for k in ("case", "controller", "bandwidth_hz", "damping", "tcp_error_peak_m")} for r in best],
+    }
+    buffer = pa.BufferOutputStream()
+    pq.write_table(pa.Table.from_pylist(table.rows), buffer)
+    files = {
+        "batch.parquet": buffer.getvalue().to_pybytes(),
+        "figures/batch.png": figures_png["batch"],
+        "summary.json": (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode(),
+    }
+    files["report.html"] = render("simulation_batch.html.j2", figures_png, summary=summary, best=best).encode()
+    return files, summary
+
+
 def optimization_files(
     timing, design, machine: Machine, sources: dict[str, str], drive: DriveParameters, geometry=None
 ) -> tuple[dict[str, bytes], dict[str, Any]]:

@@ -84,3 +84,41 @@ def torque_figure(result: SimulationResult) -> Figure:
     fig.suptitle(f"{result.task.name}: motor torques and speeds under {result.controller['controller']}", fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def batch_figure(rows: list[dict]) -> Figure:
+    """Peak and RMS TCP error of every case against its bandwidth, a line per controller and damping;
+    hollow markers: a motor saturated; crosses at the top: the case left the workspace."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharex=True)
+    groups: dict[tuple[str, float], list[dict]] = {}
+    for row in rows:
+        groups.setdefault((row["controller"], row["damping"]), []).append(row)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    finite = [r["tcp_error_peak_m"] for r in rows if np.isfinite(r["tcp_error_peak_m"])]
+    top = 1e3 * max(finite) * 2 if finite else 1.0
+    for g, ((controller, damping), members) in enumerate(sorted(groups.items())):
+        colour = colours[g % len(colours)]
+        members = sorted(members, key=lambda r: r["bandwidth_hz"])
+        bandwidth = np.array([r["bandwidth_hz"] for r in members])
+        saturated = np.array([any(r[f"M{k}_saturation_s"] > 0 for k in range(1, 7)) for r in members])
+        failed = np.array([r["failed"] for r in members])
+        for ax, key in zip(axes, ("tcp_error_peak_m", "tcp_error_rms_m"), strict=True):
+            error_mm = 1e3 * np.array([r[key] for r in members])
+            ok = ~failed
+            ax.plot(bandwidth[ok], error_mm[ok], "-", color=colour, lw=1.0, label=f"{controller}, ζ = {damping:g}")
+            ax.plot(bandwidth[ok & ~saturated], error_mm[ok & ~saturated], "o", color=colour, ms=4)
+            ax.plot(bandwidth[ok & saturated], error_mm[ok & saturated], "o", mfc="none", color=colour, ms=6)
+            if failed.any():
+                ax.plot(bandwidth[failed], np.full(failed.sum(), top), "x", color=colour, ms=7)
+    for ax, title in zip(axes, ("peak TCP error", "RMS TCP error"), strict=True):
+        ax.set_yscale("log")
+        ax.set_xlabel("closed-loop bandwidth [Hz]")
+        ax.set_ylabel(f"{title} [mm]")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8, loc="best")
+    fig.suptitle(
+        f"{len(rows)} simulations: tracking error against the gains (hollow: a motor saturated; ×: left the workspace)",
+        fontsize=11,
+    )
+    fig.tight_layout()
+    return fig
