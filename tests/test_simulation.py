@@ -16,7 +16,7 @@ from servosizer.runtime import DynamicsOptions, Friction
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.demand import drive_for_motors
 from servosizer.studies.simulation.controllers import Gains
-from servosizer.studies.simulation.simulate import IntegratorSettings, Reference, simulate
+from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, Reference, simulate
 
 from .conftest import ROOT
 from .test_report import render_in_chromium
@@ -24,6 +24,7 @@ from .test_report import render_in_chromium
 #: The example catalog's motors the sizing chose for the reference line (the pinned figures' motors).
 EXAMPLE_CATALOG = ROOT / "src/servosizer/data/motors-representative.toml"
 CHOSEN = ("MI-0500", "MI-0500", "MI-0500", "LI-0100", "LI-0100", "LI-0050")
+CONTINUOUS = ControlSettings(discrete=False)
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +52,10 @@ def test_computed_torque_tracks_at_the_integrator_tolerance(machine, trapezoid):
     errors = []
     for rtol in (1e-6, 1e-10):  # the error does not fall evenly per decade: 2x to 10x here
         settings = IntegratorSettings(rtol=rtol, atol_m=rtol * 1e-2, atol_rate=rtol)
-        result = simulate(machine, trapezoid, motors, controller="computed-torque", drive=drive, integrator=settings)
+        result = simulate(
+            machine, trapezoid, motors, controller="computed-torque", drive=drive, engine="scipy",
+            control=CONTINUOUS, integrator=settings,
+        )  # fmt: skip
         assert not result.saturated.any()
         errors.append(result.tcp_error_m.max())
     assert errors[1] < 1e-9  # m, over a 1.18 m move at 1.2 m/s
@@ -64,7 +68,10 @@ def test_pd_alone_shows_the_expected_lag(machine, trapezoid):
     motors, drive = motors_and_drive(machine, CHOSEN)
     peaks = []
     for bandwidth in (10.0, 20.0):
-        result = simulate(machine, trapezoid, motors, controller="pd", drive=drive, gains=Gains(bandwidth_hz=bandwidth))
+        result = simulate(
+            machine, trapezoid, motors, controller="pd", drive=drive, gains=Gains(bandwidth_hz=bandwidth),
+            control=CONTINUOUS,
+        )  # fmt: skip
         peaks.append(result.tcp_error_m.max())
     assert peaks[0] > 1e-3  # m: millimetres, where computed torque is at 1e-9
     assert 3.5 < peaks[0] / peaks[1] < 4.5
@@ -77,7 +84,7 @@ def test_pd_alone_shows_the_expected_lag(machine, trapezoid):
     for k in (1, 2, 4, 5):  # the axes that carry a load all along
         assert np.linalg.norm(lag[:, k] - predicted[:, k]) < 0.25 * np.linalg.norm(predicted[:, k])
     # feed-forward of the exact model removes the lag
-    ff = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive)
+    ff = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive, control=CONTINUOUS)
     assert ff.tcp_error_m.max() < 1e-3 * peaks[0]
 
 
@@ -101,7 +108,10 @@ def test_simulate_command_writes_its_report(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert [t["task"] for t in summary["tasks"]] == ["trapezoidal", "triangular"]
     for record in summary["tasks"]:
-        assert 0 <= record["tcp_error_peak_m"] < 1e-6
+        # the default: the compiled engine, computed torque sampled at 1 kHz with one sample of delay
+        assert record["integrator"]["engine"] == "compiled" and record["integrator"]["control"] == "discrete"
+        assert record["integrator"]["sample_rate_hz"] == 1000.0 and record["integrator"]["delay_samples"] == 1
+        assert 1e-6 < record["tcp_error_peak_m"] < 2e-4
         assert record["tcp_error_rms_m"] <= record["tcp_error_peak_m"]
         assert set(record["motors"]) == {f"M{k}" for k in range(1, 7)}
         assert all(m["saturation_time_s"] == 0.0 for m in record["motors"].values())

@@ -159,11 +159,11 @@ def simulate_command(
         raise click.UsageError("--substeps sets the compiled engine's step: drop --engine scipy")
 
     def body(study: Study) -> tuple[dict[str, bytes], dict[str, Any]]:
+        by_name = {m.name: m for m in study.catalog.motors}
+        cases = read_cases(batch_path, set(by_name)) if batch_path is not None else []
         study.say("choosing the motors")
         chosen, drive, motors_from = study_motors(study.machine, study.tasks, study.catalog, motor_names(motors))
         if batch_path is not None:
-            by_name = {m.name: m for m in study.catalog.motors}
-            cases = read_cases(batch_path, set(by_name))
             study.say(f"simulating {len(cases)} cases × {len(study.tasks)} tasks")
             nominal = Nominal(controller, gains, chosen, drive, friction)
             table = run_batch(
