@@ -26,6 +26,7 @@ from servosizer.runtime import DynamicsOptions, Friction, Machine
 
 from .csv_commands import csv_benchmark
 from .parametric import parametric_benchmark
+from .simulation import simulation_benchmark
 
 #: CasADi's map goes through DM matrices: it is timed on fewer samples (ops x samples <= this).
 MAP_BUDGET = 3e8
@@ -91,7 +92,9 @@ TIMED_PATHS = (
 )
 
 
-def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str | None, csv_rows: int = 0) -> dict:
+def run_benchmark(
+    machine: Machine, samples: int, repeats: int, json_path: str | None, csv_rows: int = 0, simulations: int = 10_000
+) -> dict:
     console = Console(width=100)
     console.print(f"preparing {samples:,} random workspace states …")
     q, qd, qdd = workspace_states(machine, samples)
@@ -157,6 +160,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
     console.print(summary_table(figures, samples, repeats, ghz, bandwidth))
     forward = forward_benchmark(machine, q, qd, repeats, console)
     parametric = parametric_benchmark(machine, samples, repeats, best_time, console)
+    simulation = simulation_benchmark(machine, console, simulations) if simulations else None
     table_commands = None
     if csv_rows:
         console.print(f"the table commands on a {csv_rows:,}-row CSV …")
@@ -170,6 +174,7 @@ def run_benchmark(machine: Machine, samples: int, repeats: int, json_path: str |
             "figures": figures,
             "forward_dynamics": forward,
             "parametric": parametric,
+            "simulation": simulation,
             "table_commands": table_commands,
         }
         Path(json_path).write_text(json.dumps(summary, indent=2) + "\n")
@@ -239,14 +244,7 @@ def csv_table(figures: dict[str, float]) -> Table:
 
 
 def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: int, console: Console) -> dict:
-    """Forward dynamics ns/sample (Jacobian route, 1 and 2 cores, and the Orin-Walker route), and
-    simulated seconds per wall second of the reference task under each controller."""
-    from servosizer.motion.task_file import load_tasks
-    from servosizer.motion.task_motion import task_motions
-    from servosizer.sizing.catalog import load_catalog
-    from servosizer.sizing.selection import select_motors
-    from servosizer.studies.simulation.simulate import simulate
-
+    """Forward dynamics ns/sample (Jacobian route, 1 and 2 cores, and the Orin-Walker route)."""
     samples = q.shape[0]
     console.print("timing forward dynamics …")
     torque = np.random.default_rng(3).uniform(-2, 2, q.shape) * np.array([1, 1, 1, 0.1, 0.1, 0.1])
@@ -280,15 +278,6 @@ def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: 
         / samples
         * 1e9
     )
-    console.print("simulating the reference task …")
-    tasks = task_motions(machine, load_tasks())
-    sizing = select_motors(machine, tasks, load_catalog())
-    motors = [s.chosen.motor for s in sizing.selections]
-    simulation: dict[str, float] = {}
-    for controller in ("computed-torque", "pd-ff", "pd"):
-        result = simulate(machine, tasks[0], motors, controller=controller, drive=sizing.drive)
-        simulation[controller] = tasks[0].duration_s / result.wall_time_s
-    out["simulated_s_per_wall_s"] = simulation
     table = Table(title=f"forward dynamics, N = {samples:,}: ns per sample (best of {repeats})")
     columns = {
         "kernel 1 core": "forward_kernel_1core_ns",
@@ -303,8 +292,4 @@ def forward_benchmark(machine: Machine, q: np.ndarray, qd: np.ndarray, repeats: 
         table.add_column(column, justify="right")
     table.add_row(*(f"{out[k]:.0f}" for k in columns.values()))
     console.print(table)
-    console.print(
-        "simulated s per wall s, reference task (trapezoidal, Radau, rtol 1e-8): "
-        + ", ".join(f"{k} {v:.2f}" for k, v in simulation.items())
-    )
     return out

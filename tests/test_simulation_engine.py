@@ -176,7 +176,9 @@ def test_the_plant_payload_is_what_the_motors_carry(machine, trapezoid, chosen):
     motors, drive = chosen
     control = ControlSettings(discrete=False)
     nominal = Nominal("computed-torque", Gains(), motors, drive, Friction.smooth(0.5))
-    light, heavy = run_cases(machine, trapezoid, nominal, [Case(), Case(payload_kg=15.0)], control).result.torque_peak_nm
+    light, heavy = run_cases(
+        machine, trapezoid, nominal, [Case(), Case(payload_kg=15.0)], control
+    ).result.torque_peak_nm
     needed = machine.motor_torques(
         trapezoid.q, trapezoid.qd, trapezoid.qdd, DynamicsOptions(drive=drive, friction=Friction.smooth(0.5)),
         check=False,

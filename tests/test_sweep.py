@@ -182,3 +182,46 @@ def test_pareto_front_keeps_variants_that_differ_only_in_rounding():
     cost = np.array([1750.0, 2250.0, 1750.0, 2250.0, 2500.0])
     time_s = np.array([1.0834111474257107, 0.8235293895931313, 1.0834111474256478, 0.82352938959341, 1.0])
     assert pareto_mask(cost, time_s).tolist() == [True, True, True, True, False]
+
+
+def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
+    """Two leads, each sized and simulated (PD-FF at 15 Hz, sampled at 1 kHz) on its chosen motors, on
+    the shipped baked code (a change of drives alone is a runtime input); the figures equal the
+    same simulation run directly; a geometry variant is recorded as not simulated, with the reason."""
+    from servosizer.motion.task_file import load_tasks
+    from servosizer.motion.task_motion import task_motions
+    from servosizer.runtime import Friction
+    from servosizer.sizing.catalog import load_catalog
+    from servosizer.sizing.selection import select_motors
+    from servosizer.studies.simulation.batch import run_batch
+    from servosizer.studies.simulation.common import ControlSettings
+    from servosizer.studies.simulation.compiled import Case, Nominal
+    from servosizer.studies.simulation.controllers import Gains
+    from servosizer.studies.sweep.evaluate import machine_for
+
+    sweep = load_sweep(ROOT / "tests/data/sweep-simulation.toml")
+    out = tmp_path / "out"
+    run_sweep(sweep, out, workers=1)
+    rows = pq.read_table(out / "results.parquet").to_pylist()
+    assert len(rows) == 2 and all(r["feasible"] for r in rows), [r["reason"] for r in rows]
+    assert not any(r["parametric"] for r in rows)
+    for row in rows:
+        assert row["simulation_note"] == ""
+        assert 0 < row["sim_tcp_error_rms_m"] <= row["sim_tcp_error_peak_m"] < 0.01
+        assert all(row[f"M{k}_sim_peak_torque_nm"] > 0 for k in range(1, 7))
+    variant = next(v for v in sweep.variants() if v.id == rows[1]["variant"])
+    machine = machine_for(parse_model(variant.model_data, "variant"))
+    tasks = task_motions(machine, load_tasks(sweep.tasks_path))
+    catalog = load_catalog()
+    sizing = select_motors(machine, tasks, catalog)
+    motors = [s.chosen.motor for s in sizing.selections]
+    nominal = Nominal("pd-ff", Gains(15.0, 1.0), motors, sizing.drive, Friction.smooth(0.5))
+    direct = run_batch(machine, tasks, nominal, [Case()], ControlSettings(), {m.name: m for m in catalog.motors})
+    assert direct.rows[0]["tcp_error_peak_m"] == pytest.approx(rows[1]["sim_tcp_error_peak_m"], rel=1e-12)
+    geometry = sweep.variants()[0]
+    geometry.model_data["points"]["E_world_m"] = [0.0, -0.66, 0.25]
+    row = evaluate_variant(
+        geometry, str(sweep.tasks_path), None, str(tmp_path / "other"), sweep.spec.simulation.model_dump()
+    )
+    assert row["feasible"] and row["parametric"]
+    assert "parametric code" in row["simulation_note"] and np.isnan(row["sim_tcp_error_peak_m"])

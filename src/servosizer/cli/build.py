@@ -103,12 +103,25 @@ def generate(
     type=click.IntRange(min=0),
     help="Rows of the CSV the table commands are timed on (0: skip).",
 )
+@click.option(
+    "--simulations",
+    default=10_000,
+    show_default=True,
+    type=click.IntRange(min=0),
+    help="Simulations of the reference task in the one-core batch (0: skip the simulation benchmark).",
+)
 def bench(
-    model_path: str | None, code_dir: str | None, samples: int, repeats: int, json_path: str | None, csv_rows: int
+    model_path: str | None,
+    code_dir: str | None,
+    samples: int,
+    repeats: int,
+    json_path: str | None,
+    csv_rows: int,
+    simulations: int,
 ) -> None:
     """Benchmark the compiled kinematics against NumPy-lambdified SymPy and CasADi's map, in one run."""
     try:
         from servosizer_bench.run import run_benchmark
     except ImportError as error:  # pragma: no cover - depends on the install
         fail(f"the benchmark needs SymPy and CasADi for its baselines: pip install 'servosizer[codegen]' ({error})")
-    run_benchmark(load_machine(model_path, code_dir), samples, repeats, json_path, csv_rows)
+    run_benchmark(load_machine(model_path, code_dir), samples, repeats, json_path, csv_rows, simulations)

@@ -17,9 +17,9 @@ from servosizer.studies.optimize.geometry import DEFAULT_FREE, FREE_COORDINATES,
 from servosizer.studies.optimize.jerk_limited import DEFAULT_MAX_JERK_M_S3
 from servosizer.studies.optimize.studies import design_study, timing_study
 from servosizer.studies.optimize.timing import OptimizationError
-from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.batch import CasesError, read_cases, run_batch
 from servosizer.studies.simulation.compiled import Nominal
+from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, SimulationError, simulate
 
 from .common import Study, model_source_text, motor_names, run_study
@@ -166,9 +166,7 @@ def simulate_command(
         if batch_path is not None:
             study.say(f"simulating {len(cases)} cases × {len(study.tasks)} tasks")
             nominal = Nominal(controller, gains, chosen, drive, friction)
-            table = run_batch(
-                study.machine, study.tasks, nominal, cases, loop, by_name, substeps=substeps
-            )
+            table = run_batch(study.machine, study.tasks, nominal, cases, loop, by_name, substeps=substeps)
             study.say("drawing the figure")
             sources = {**study.sources(motors_from), "cases": str(batch_path)}
             described = {**loop.describe(), "substeps": substeps or "automatic", "friction": friction.describe()}

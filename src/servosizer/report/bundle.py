@@ -122,7 +122,9 @@ def batch_files(
         "simulated_s_per_case": table.simulated_s,
         "steps_per_case": table.steps_per_case,
         "wall_time_s": table.wall_time_s,
-        "best_cases": [{k: r[k] for k in ("case", "controller", "bandwidth_hz", "damping", "tcp_error_peak_m")} for r in best],
+        "best_cases": [
+            {k: r[k] for k in ("case", "controller", "bandwidth_hz", "damping", "tcp_error_peak_m")} for r in best
+        ],
     }
     buffer = pa.BufferOutputStream()
     pq.write_table(pa.Table.from_pylist(table.rows), buffer)

@@ -10,6 +10,7 @@ simulations on threads, and hands back the histories and per-simulation figures.
 from __future__ import annotations
 
 import ctypes
+import itertools
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cache
@@ -241,11 +242,9 @@ def run_engine(
     edges = [0, n]
     if threads > 1 and n >= 2 * ALIGN:
         edges = sorted({min(n, int(e) // ALIGN * ALIGN) for e in np.linspace(0, n, threads + 1)} | {n})
-    chunks = list(zip(edges[:-1], edges[1:], strict=True))
+    chunks = list(itertools.pairwise(edges))
     with ThreadPoolExecutor(len(chunks)) as pool:
-        parts = list(
-            pool.map(lambda c: _run_chunk(library, grid, cases.chunk(*c), discrete, delay, history), chunks)
-        )
+        parts = list(pool.map(lambda c: _run_chunk(library, grid, cases.chunk(*c), discrete, delay, history), chunks))
     histories = None
     if history:
         histories = {name: np.concatenate([p[0][name] for p in parts], axis=1) for name in HISTORY_FIELDS}
@@ -262,3 +261,15 @@ def run_engine(
         failed_tick=joined("failed_tick"),
         evaluations=parts[0][2],
     )
+
+
+def kernel_ns(function, inputs: list[np.ndarray], calls: int, repeats: int = 5) -> float:
+    """ns per call of a compiled function on these (n, k) inputs, timed in C (no ctypes overhead)."""
+    n = inputs[0].shape[0]
+    lanes = [np.ascontiguousarray(np.asarray(x, dtype=float).T) for x in inputs]
+    pointers = (ctypes.c_void_p * len(lanes))(*[a.ctypes.data for a in lanes])
+    out = np.empty((len(function.info.outputs), n))
+    library = engine_library()
+    library.ss_kernel_ns.restype = ctypes.c_double
+    library.ss_kernel_ns.argtypes = [_p, ctypes.POINTER(ctypes.c_void_p), *(ctypes.c_long,) * 4, _p]
+    return float(library.ss_kernel_ns(function.address, pointers, len(lanes), n, calls, repeats, out.ctypes.data))

@@ -19,9 +19,11 @@
  * period k.
  */
 
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define SS_EXPORT __attribute__((visibility("default")))
 
@@ -396,4 +398,22 @@ SS_EXPORT int ss_simulate(ss_simulation* s) {
   }
   free(memory);
   return status;
+}
+
+/* The benchmark's floor: ns per call of a kernel on n samples (inputs as the engine lays them out),
+ * the best of `repeats` timings of `calls` calls each, timed here so that no caller's overhead counts. */
+SS_EXPORT double ss_kernel_ns(ss_batch_fn f, const double* const* in, long blocks, long n, long calls, long repeats,
+                              double* out) {
+  long ss[8], es[8];
+  for (long b = 0; b < blocks && b < 8; ++b) ss[b] = 1, es[b] = n;
+  double best = 1e300;
+  for (long r = 0; r < repeats; ++r) {
+    struct timespec a, z;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    for (long c = 0; c < calls; ++c) f(in, ss, es, out, 1, n, n);
+    clock_gettime(CLOCK_MONOTONIC, &z);
+    const double ns = ((double)(z.tv_sec - a.tv_sec) * 1e9 + (double)(z.tv_nsec - a.tv_nsec)) / (double)calls;
+    if (ns < best) best = ns;
+  }
+  return best;
 }

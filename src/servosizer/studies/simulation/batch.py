@@ -59,7 +59,7 @@ def parse_cases(text: str, source: str, motor_names: set[str]) -> list[Case]:
         if None in row:
             raise CasesError(f"{source}, line {line}: more cells than columns")
 
-        def cell(name: str) -> str:
+        def cell(name: str, cells: dict[str, str] = cells) -> str:
             return cells.get(name, "")
 
         values: dict[str, Any] = {}
@@ -134,9 +134,7 @@ def run_batch(
     steps = evaluations = 0
     substeps_used = np.zeros(n, dtype=int)
     for task in tasks:
-        run = run_cases(
-            machine, task, nominal, cases, control, catalog=catalog, substeps=substeps, threads=threads
-        )
+        run = run_cases(machine, task, nominal, cases, control, catalog=catalog, substeps=substeps, threads=threads)
         r = run.result
         ok = r.failed_tick < 0
         peak = np.maximum(peak, np.where(ok, r.tcp_error_peak_m, np.nan))

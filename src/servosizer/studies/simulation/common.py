@@ -12,10 +12,9 @@ from scipy.interpolate import BPoly
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import Machine
 
+
 class SimulationError(RuntimeError):
     """An integration that cannot go on (the state leaves the workspace, the solver gives up)."""
-
-
 
 
 @dataclass(frozen=True)
@@ -56,6 +55,7 @@ class ControlSettings:
             "delay_samples": self.delay_samples,
             "current_loop_hz": self.current_loop_hz,
         }
+
 
 @dataclass
 class Reference:

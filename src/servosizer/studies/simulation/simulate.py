@@ -21,8 +21,8 @@ from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import DriveParameters, Friction, Machine
 from servosizer.sizing.catalog import Motor
 
-from .compiled import simulate_compiled, tick_times
 from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
+from .compiled import simulate_compiled, tick_times
 from .controllers import Controller, Gains, PlantModel, make_controller
 
 __all__ = ["ControlSettings", "IntegratorSettings", "Reference", "SimulationError", "SimulationResult", "simulate"]

@@ -23,14 +23,19 @@ import pyarrow.parquet as pq
 
 from servosizer.io.files import write_bytes_atomically
 from servosizer.model import Model, ModelError, load_model, parse_model
+from servosizer.model.parameters import parameter_values
 from servosizer.motion.task_file import TaskError, TaskFile, load_tasks
 from servosizer.motion.task_motion import task_motions
-from servosizer.runtime import Machine
+from servosizer.runtime import Friction, Machine
 from servosizer.runtime.checks import KinematicsError
 from servosizer.runtime.library import ModelLibrary, load_library, load_parametric_library
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.demand import axis_figures, drive_for_motors
 from servosizer.sizing.selection import SizingError, select_motors
+from servosizer.studies.simulation.batch import run_batch
+from servosizer.studies.simulation.common import ControlSettings
+from servosizer.studies.simulation.compiled import Case, Nominal
+from servosizer.studies.simulation.controllers import Gains
 
 from .variants import Variant
 
@@ -46,11 +51,21 @@ def _parametric_library() -> ModelLibrary:
 
 
 def machine_for(model: Model) -> Machine:
-    """The shipped model on its baked code; any other geometry or mass variant on the parametric
-    code, which takes the model's numbers as inputs: nothing is generated or compiled."""
-    if model.hash == load_model(None).hash:
+    """The shipped model, or a variant of its drives or payload alone (runtime inputs of the same
+    derivation: same points, mass properties and branches), on the shipped baked code; any other
+    geometry or mass variant on the parametric code, which takes the model's numbers as inputs:
+    nothing is generated or compiled."""
+    reference = load_model(None)
+    if model.hash == reference.hash:
         return Machine(model, load_library(model))
+    if _same_derivation(model, reference):
+        return Machine(model, load_library(reference))
     return Machine(model, _parametric_library())
+
+
+def _same_derivation(model: Model, reference: Model) -> bool:
+    ours, theirs = parameter_values(model), parameter_values(reference)
+    return ours.keys() == theirs.keys() and all(ours[k] == theirs[k] for k in ours)
 
 
 def evaluate_variant(
@@ -58,8 +73,10 @@ def evaluate_variant(
     tasks_path: str | None,
     catalog_path: str | None,
     out_dir: str,
+    simulation: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """Size the motors of one variant; infeasible variants are recorded with the reason."""
+    """Size the motors of one variant (and simulate it on them, with a ``[simulation]`` section);
+    infeasible variants are recorded with the reason."""
     out = Path(out_dir)
     started = time.perf_counter()
     row: dict[str, Any] = {
@@ -81,6 +98,9 @@ def evaluate_variant(
     row["total_rated_power_w"] = float("nan")
     row["cycle_time_s"] = float("nan")
     row["fastest_time_s"] = float("nan")
+    if simulation is not None:
+        row.update(dict.fromkeys(SIMULATION_COLUMNS, float("nan")))
+        row["simulation_note"] = ""
     try:
         model = parse_model(variant.model_data, f"variant {variant.id}")
         row["model_hash"] = model.hash
@@ -101,6 +121,8 @@ def evaluate_variant(
         row["total_rated_power_w"] = float(sum(s.chosen.motor.rated_power_w for s in sizing.selections))
         row["cycle_time_s"] = float(sum(d.task.duration_s for d in sizing.dynamics))
         row["fastest_time_s"] = _fastest_time(machine, task_file, tasks, [s.chosen.motor for s in sizing.selections])
+        if simulation is not None:
+            row.update(_simulated(machine, tasks, sizing, simulation, load_catalog(catalog_path)))
         row["feasible"] = True
         row["evaluate_s"] = time.perf_counter() - evaluation
     except (ModelError, KinematicsError, TaskError, SizingError) as error:
@@ -108,6 +130,44 @@ def evaluate_variant(
     row["total_s"] = time.perf_counter() - started
     write_row(out, row)
     return row
+
+
+#: The columns a ``[simulation]`` section adds (over every task: peak and RMS TCP error, summed
+#: saturation time and peak torque per motor).
+SIMULATION_COLUMNS = (
+    "sim_tcp_error_peak_m",
+    "sim_tcp_error_rms_m",
+    *(f"M{k}_sim_saturation_s" for k in range(1, 7)),
+    *(f"M{k}_sim_peak_torque_nm" for k in range(1, 7)),
+)
+
+
+def _simulated(machine: Machine, tasks, sizing, settings: dict[str, Any], catalog) -> dict[str, Any]:
+    """The variant simulated on its chosen drive trains; a note where it cannot be."""
+    if machine.parametric:
+        return {
+            "simulation_note": "not simulated: a geometry or mass variant runs on the parametric code, which has "
+            "no forward dynamics (generate its own code to simulate it)"
+        }
+    motors = [s.chosen.motor for s in sizing.selections]
+    friction = Friction.from_speed_scale(settings["friction_speed_scale_rad_s"], zero_means="off")
+    control = ControlSettings(
+        discrete=settings["control"] == "discrete",
+        sample_rate_hz=settings["sample_rate_hz"],
+        delay_samples=settings["delay_samples"],
+        current_loop_hz=settings["current_loop_hz"],
+    )
+    nominal = Nominal(
+        settings["controller"], Gains(settings["bandwidth_hz"], settings["damping"]), motors, sizing.drive, friction
+    )
+    row = run_batch(machine, tasks, nominal, [Case()], control, {m.name: m for m in catalog.motors}, threads=1).rows[0]
+    if row["failed"]:
+        return {"simulation_note": f"left the workspace in {row['failed_task']} at {row['failed_at_s']:.4f} s"}
+    out = {"sim_tcp_error_peak_m": row["tcp_error_peak_m"], "sim_tcp_error_rms_m": row["tcp_error_rms_m"]}
+    for k in range(1, 7):
+        out[f"M{k}_sim_saturation_s"] = row[f"M{k}_saturation_s"]
+        out[f"M{k}_sim_peak_torque_nm"] = row[f"M{k}_peak_torque_nm"]
+    return out
 
 
 def _fastest_time(machine: Machine, task_file: TaskFile, tasks, motors) -> float:

@@ -78,8 +78,11 @@ def run_sweep(
     try:
         tasks_path = str(sweep.tasks_path) if sweep.tasks_path else None
         catalog_path = str(sweep.catalog_path) if sweep.catalog_path else None
+        simulation = sweep.spec.simulation.model_dump() if sweep.spec.simulation is not None else None
         futures = [
-            client.submit(evaluate_variant, v, tasks_path, catalog_path, str(out), key=f"variant-{v.id}", retries=3)
+            client.submit(
+                evaluate_variant, v, tasks_path, catalog_path, str(out), simulation, key=f"variant-{v.id}", retries=3
+            )
             for v in todo
         ]
         for done, future in enumerate(as_completed(futures), start=1):

@@ -16,6 +16,12 @@ A sweep file (TOML)::
     path = "points.A_column_m"
     values = [[0.35, 0.23, 0.30], [0.40, 0.23, 0.30]]
 
+    [simulation]                # optional: simulate every feasible variant on its chosen motors
+    controller = "pd-ff"        # computed-torque (default), pd-ff or pd
+    bandwidth_hz = 10.0
+    damping = 1.0
+    control = "discrete"        # or "continuous"; sample_rate_hz, delay_samples, current_loop_hz
+
 Every combination of the values is a variant, named by a hash of everything its result depends
 on: its model (the base model with the assignments applied), the task file and the catalog. A
 rerun into the same directory therefore reuses a stored result only when none of them changed.
@@ -32,7 +38,7 @@ import tomllib
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import Field
 
@@ -59,9 +65,23 @@ class SweepMeta(StrictModel):
     catalog: str | None = None
 
 
+class SimulationSection(StrictModel):
+    """``[simulation]``: every feasible variant is also simulated on its chosen motors (compiled engine)."""
+
+    controller: Literal["computed-torque", "pd-ff", "pd"] = "computed-torque"
+    bandwidth_hz: float = Field(default=10.0, gt=0, allow_inf_nan=False)
+    damping: float = Field(default=1.0, gt=0, allow_inf_nan=False)
+    friction_speed_scale_rad_s: float = Field(default=0.5, ge=0, allow_inf_nan=False)
+    control: Literal["discrete", "continuous"] = "discrete"
+    sample_rate_hz: float = Field(default=1000.0, gt=0, allow_inf_nan=False)
+    delay_samples: Literal[0, 1] = 1
+    current_loop_hz: float | None = Field(default=None, gt=0, allow_inf_nan=False)
+
+
 class SweepSpec(StrictModel):
     sweep: SweepMeta
     parameter: list[Parameter] = Field(min_length=1)
+    simulation: SimulationSection | None = None
 
 
 @dataclass(frozen=True)
@@ -138,7 +158,10 @@ class Sweep:
             data = copy.deepcopy(base)
             for path, value in assignments.items():
                 _assign(data, path, value)
-            text = json.dumps({"model": data, **inputs}, sort_keys=True, separators=(",", ":"))
+            key: dict[str, Any] = {"model": data, **inputs}
+            if self.spec.simulation is not None:
+                key["simulation"] = self.spec.simulation.model_dump()
+            text = json.dumps(key, sort_keys=True, separators=(",", ":"))
             out.append(Variant(hashlib.sha256(text.encode()).hexdigest()[:16], assignments, data))
         return out
 
