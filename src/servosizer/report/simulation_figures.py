@@ -9,6 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter, ScalarFormatter
 
 from servosizer.model.names import Q_NAMES
 from servosizer.studies.simulation.simulate import SimulationResult
@@ -87,17 +88,20 @@ def torque_figure(result: SimulationResult) -> Figure:
 
 
 def batch_figure(rows: list[dict]) -> Figure:
-    """Peak and RMS TCP error of every case against its bandwidth, a line per controller and damping;
-    hollow markers: a motor saturated; crosses at the top: the case left the workspace."""
+    """Peak and RMS TCP error of every case against its bandwidth, a line per controller (its style)
+    and damping (its colour); hollow markers: a motor saturated; crosses at the top: the case left the
+    workspace."""
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), sharex=True)
     groups: dict[tuple[str, float], list[dict]] = {}
     for row in rows:
         groups.setdefault((row["controller"], row["damping"]), []).append(row)
-    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    dampings = sorted({key[1] for key in groups})
+    colour_of = {z: plt.get_cmap("viridis")(k / max(1, len(dampings) - 1) * 0.9) for k, z in enumerate(dampings)}
+    style_of = {"computed-torque": "-", "pd-ff": "--", "pd": ":"}
     finite = [r["tcp_error_peak_m"] for r in rows if np.isfinite(r["tcp_error_peak_m"])]
     top = 1e3 * max(finite) * 2 if finite else 1.0
-    for g, ((controller, damping), members) in enumerate(sorted(groups.items())):
-        colour = colours[g % len(colours)]
+    for (controller, damping), members in sorted(groups.items()):
+        colour = colour_of[damping]
         members = sorted(members, key=lambda r: r["bandwidth_hz"])
         bandwidth = np.array([r["bandwidth_hz"] for r in members])
         saturated = np.array([any(r[f"M{k}_saturation_s"] > 0 for k in range(1, 7)) for r in members])
@@ -105,17 +109,21 @@ def batch_figure(rows: list[dict]) -> Figure:
         for ax, key in zip(axes, ("tcp_error_peak_m", "tcp_error_rms_m"), strict=True):
             error_mm = 1e3 * np.array([r[key] for r in members])
             ok = ~failed
-            ax.plot(bandwidth[ok], error_mm[ok], "-", color=colour, lw=1.0, label=f"{controller}, ζ = {damping:g}")
-            ax.plot(bandwidth[ok & ~saturated], error_mm[ok & ~saturated], "o", color=colour, ms=4)
-            ax.plot(bandwidth[ok & saturated], error_mm[ok & saturated], "o", mfc="none", color=colour, ms=6)
+            style = style_of.get(controller, "-")
+            ax.plot(bandwidth[ok], error_mm[ok], style, color=colour, lw=1.2, label=f"{controller}, ζ = {damping:g}")
+            ax.plot(bandwidth[ok & ~saturated], error_mm[ok & ~saturated], "o", color=colour, ms=3)
+            ax.plot(bandwidth[ok & saturated], error_mm[ok & saturated], "o", mfc="none", color=colour, ms=5)
             if failed.any():
                 ax.plot(bandwidth[failed], np.full(failed.sum(), top), "x", color=colour, ms=7)
     for ax, title in zip(axes, ("peak TCP error", "RMS TCP error"), strict=True):
         ax.set_yscale("log")
+        ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("closed-loop bandwidth [Hz]")
         ax.set_ylabel(f"{title} [mm]")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=8, loc="best")
+    axes[1].legend(fontsize=7, loc="upper right", ncol=2, title="line: controller; colour: damping", title_fontsize=7)
     fig.suptitle(
         f"{len(rows)} simulations: tracking error against the gains (hollow: a motor saturated; ×: left the workspace)",
         fontsize=11,
