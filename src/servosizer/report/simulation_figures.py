@@ -118,6 +118,8 @@ def batch_figure(rows: list[dict]) -> Figure:
     for ax, title in zip(axes, ("peak TCP error", "RMS TCP error"), strict=True):
         ax.set_yscale("log")
         ax.set_xscale("log")
+        lo, hi = min(r["bandwidth_hz"] for r in rows), max(r["bandwidth_hz"] for r in rows)
+        ax.set_xticks([t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500) if lo <= t <= hi] or [lo, hi])
         ax.xaxis.set_major_formatter(ScalarFormatter())
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("closed-loop bandwidth [Hz]")
