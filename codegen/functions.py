@@ -238,8 +238,9 @@ def _dynamics_blocks(dyn: Dynamics) -> list[tuple[str, list[sp.Symbol]]]:
     ]
 
 
-#: The parametric library's functions: those a geometry or mass variant's sizing and report call
-#: (a sweep's), and the motor torques' Jacobian with respect to the points (the geometry study's).
+#: The parametric library's functions: those a geometry or mass variant's sizing, report and
+#: simulation call (a sweep's), and the motor torques' Jacobian with respect to the points (the
+#: geometry study's).
 PARAMETRIC_FUNCTIONS = (
     "direct_kinematics",
     "body_poses",
@@ -249,6 +250,7 @@ PARAMETRIC_FUNCTIONS = (
     "inverse_dynamics",
     "motor_torques",
     "motor_torques_jacobian_rates",
+    "forward_dynamics",
     "motor_torques_jacobian_points",
     "task_torques_jacobian_points",
 )

@@ -106,6 +106,7 @@ def _inputs(machine: Machine, name: str, q, qd, qdd) -> list[np.ndarray]:
         "inverse_kinematics": [pose],
         "inverse_kinematics_motion": [pose, rng.uniform(-0.5, 0.5, (len(q), 6)), rng.uniform(-2, 2, (len(q), 6))],
         "joint_to_actuator_motion": [joints, qd, qdd],
+        "forward_dynamics": [q, qd, rng.uniform(-2, 2, (len(q), 6)), drive, friction],
     }.get(name, [q, qd, qdd, drive, friction])
 
 
@@ -122,7 +123,7 @@ def test_the_derivation_has_exactly_the_runtimes_numbers() -> None:
             assert values[symbol.name] == value, (spec.name, symbol.name)
 
 
-@pytest.mark.parametrize("name", SIZE_FUNCTIONS)
+@pytest.mark.parametrize("name", (*SIZE_FUNCTIONS, "forward_dynamics"))
 def test_parametric_equals_baked_on_the_reference(machine: Machine, parametric: Machine, name: str) -> None:
     q, qd, qdd = _states(machine, 500, seed=41)
     inputs = _inputs(machine, name, q, qd, qdd)
@@ -141,7 +142,8 @@ def test_the_point_jacobians_torques_are_the_motor_torques(machine: Machine, par
 
 def test_parametric_equals_the_lambdified_derivation_on_random_geometries(geometries: list[Model], parametric):
     """20 geometries and mass sets: the parametric C against each one's own SymPy derivation (its
-    numbers substituted, its branches chosen), lambdified to NumPy: no compiler involved."""
+    numbers substituted, its branches chosen), lambdified to NumPy: no compiler involved; on five,
+    the forward dynamics returns the accelerations that the lambdified torques were evaluated at."""
     from servosizer_codegen.derivation.dynamics import derive_dynamics
     from servosizer_codegen.functions import FunctionSpec, _dynamics_blocks
     from servosizer_codegen.numpy_baseline import numpy_function
@@ -157,8 +159,14 @@ def test_parametric_equals_the_lambdified_derivation_on_random_geometries(geomet
         drive = DriveParameters.from_model(model)
         options = DynamicsOptions(drive=drive, payload_kg=4.0, friction=Friction.smooth(2.0))
         blocks = options.input_blocks(model, len(q))
-        expected = numpy_function(spec)(q, qd, qdd, *blocks)
+        torques = numpy_function(spec)
+        expected = torques(q, qd, qdd, *blocks)
         _close(machine.motor_torques(q, qd, qdd, options), expected, 1e-12, f"geometry {k}")
+        if k < 5:  # forward dynamics: A = d tau / d qdd by unit accelerations of the lambdified torques
+            bias = torques(q, qd, np.zeros_like(q), *blocks)
+            a = np.stack([torques(q, qd, np.tile(e, (len(q), 1)), *blocks) - bias for e in np.eye(6)], axis=2)
+            wanted = np.linalg.solve(a, (expected - bias)[..., None])[..., 0]
+            _close(machine.forward_dynamics(q, qd, expected, options), wanted, 1e-9, f"geometry {k}: forward")
         moved += not np.allclose(machine.model_inputs["points"], parametric.model_inputs["points"])
     assert moved == len(geometries)
 

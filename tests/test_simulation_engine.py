@@ -13,7 +13,7 @@ from click.testing import CliRunner
 from servosizer.cli import main
 from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
-from servosizer.runtime import DynamicsOptions, Friction
+from servosizer.runtime import DynamicsOptions, Friction, Machine
 from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, Grid, run_engine
 from servosizer.studies.simulation.compiled import Case, Nominal, run_cases
 from servosizer.studies.simulation.controllers import Gains
@@ -82,6 +82,18 @@ def test_discrete_control_matches_scipy_period_by_period(machine, short, chosen,
             np.testing.assert_allclose(run.torque_command_nm, reference.torque_command_nm, rtol=0, atol=1e-4)
             np.testing.assert_allclose(run.torque_nm, reference.torque_nm, rtol=0, atol=1e-4)
     assert errors[2] < errors[1] / 8  # fourth order: 16x per halving, less near scipy's own error
+
+
+def test_the_parametric_code_simulates_as_the_baked_code(machine, trapezoid, chosen):
+    """The engine passes the parametric code's model blocks to every kernel: on the reference
+    geometry it runs the baked code's simulation."""
+    motors, drive = chosen
+    parametric = Machine.load(parametric=True)
+    for controller in CONTROLLERS:
+        baked = simulate(machine, trapezoid, motors, controller=controller, drive=drive)
+        ours = simulate(parametric, trapezoid, motors, controller=controller, drive=drive)
+        np.testing.assert_allclose(ours.q, baked.q, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(ours.torque_nm, baked.torque_nm, rtol=0, atol=1e-10)
 
 
 def test_delay_and_zero_order_hold_cost_tracking(machine, trapezoid, chosen):

@@ -187,7 +187,7 @@ def test_pareto_front_keeps_variants_that_differ_only_in_rounding():
 def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     """Two leads, each sized and simulated (PD-FF at 15 Hz, sampled at 1 kHz) on its chosen motors, on
     the shipped baked code (a change of drives alone is a runtime input); the figures equal the
-    same simulation run directly; a geometry variant is recorded as not simulated, with the reason."""
+    same simulation run directly; a geometry variant is simulated on the parametric code."""
     from servosizer.motion.task_file import load_tasks
     from servosizer.motion.task_motion import task_motions
     from servosizer.runtime import Friction
@@ -223,5 +223,5 @@ def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     row = evaluate_variant(
         geometry, str(sweep.tasks_path), None, str(tmp_path / "other"), sweep.spec.simulation.model_dump()
     )
-    assert row["feasible"] and row["parametric"]
-    assert "parametric code" in row["simulation_note"] and np.isnan(row["sim_tcp_error_peak_m"])
+    assert row["feasible"] and row["parametric"] and row["simulation_note"] == ""
+    assert 0 < row["sim_tcp_error_peak_m"] < 0.01 and row["sim_tcp_error_peak_m"] != rows[0]["sim_tcp_error_peak_m"]

@@ -39,6 +39,8 @@ class _Simulation(ctypes.Structure):
         ("direct_kinematics", _p),
         ("dk_outputs", ctypes.c_long),
         ("dk_tcp", ctypes.c_long * 3),
+        ("model_blocks", ctypes.c_long),
+        ("model_block", _p * 4),
         ("n", ctypes.c_long),
         ("ticks", ctypes.c_long),
         ("substeps", ctypes.c_long),
@@ -172,7 +174,15 @@ def _lanes(array: np.ndarray, n: int) -> np.ndarray:
     return np.ascontiguousarray(np.asarray(array, dtype=float).reshape(n, -1).T)
 
 
-def _run_chunk(library: ModelLibrary, grid: Grid, cases: Cases, discrete: bool, delay: int, history: bool):
+def _run_chunk(
+    library: ModelLibrary,
+    model_inputs: dict[str, np.ndarray],
+    grid: Grid,
+    cases: Cases,
+    discrete: bool,
+    delay: int,
+    history: bool,
+):
     n = cases.n
     keep: list[np.ndarray] = []
 
@@ -196,6 +206,14 @@ def _run_chunk(library: ModelLibrary, grid: Grid, cases: Cases, discrete: bool, 
     s.dk_outputs = len(dk.info.outputs)
     for a, name in enumerate(("tcp_x", "tcp_y", "tcp_z")):
         s.dk_tcp[a] = dk.info.outputs.index(name)
+    # The parametric code's model blocks follow each function's own inputs, in the same order in all.
+    blocks = [block for block, _ in library["forward_dynamics"].info.inputs[5:]]
+    for name, function in (("motor_torques", 5), ("direct_kinematics", 1)):
+        if [b for b, _ in library[name].info.inputs[function:]] != blocks:
+            raise EngineError(f"{name} takes other model blocks than forward_dynamics: {library[name].info.inputs}")
+    s.model_blocks = len(blocks)
+    for m, block in enumerate(blocks):
+        s.model_block[m] = address(np.ascontiguousarray(model_inputs[block], dtype=float))
     s.n, s.ticks, s.substeps = n, grid.ticks, grid.substeps
     s.discrete, s.delay = int(discrete), int(delay)
     for name in ("tick_s", "q_ref", "qd_ref", "qdd_ref", "payload_kg", "tcp_ref_m"):
@@ -233,8 +251,11 @@ def run_engine(
     delay: int = 1,
     history: bool = False,
     threads: int | None = None,
+    model_inputs: dict[str, np.ndarray] | None = None,
 ) -> EngineResult:
-    """Run every case over the grid; ``threads`` chunks of simulations run at once (default: every core)."""
+    """Run every case over the grid; ``threads`` chunks of simulations run at once (default: every core).
+
+    ``model_inputs``: the parametric code's model blocks by name (``Machine.model_inputs``)."""
     if delay not in (0, 1):
         raise ValueError(f"the control delay must be 0 or 1 sample, got {delay}")
     n = cases.n
@@ -244,7 +265,12 @@ def run_engine(
         edges = sorted({min(n, int(e) // ALIGN * ALIGN) for e in np.linspace(0, n, threads + 1)} | {n})
     chunks = list(itertools.pairwise(edges))
     with ThreadPoolExecutor(len(chunks)) as pool:
-        parts = list(pool.map(lambda c: _run_chunk(library, grid, cases.chunk(*c), discrete, delay, history), chunks))
+        parts = list(
+            pool.map(
+                lambda c: _run_chunk(library, model_inputs or {}, grid, cases.chunk(*c), discrete, delay, history),
+                chunks,
+            )
+        )
     histories = None
     if history:
         histories = {name: np.concatenate([p[0][name] for p in parts], axis=1) for name in HISTORY_FIELDS}

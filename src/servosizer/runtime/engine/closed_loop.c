@@ -39,6 +39,8 @@ typedef struct {
   ss_batch_fn direct_kinematics; /* q -> ..., the TCP position among its outputs */
   long dk_outputs;               /* outputs of direct_kinematics */
   long dk_tcp[3];                /* the indices of tcp_x, tcp_y, tcp_z among them */
+  long model_blocks;             /* parametric code: its model blocks (points, mass, branches), else 0 */
+  const double* model_block[4];  /* each one row shared by every simulation, appended to every call */
   long n;                        /* simulations */
   long ticks;                    /* control periods */
   long substeps;                 /* RK4 steps per period */
@@ -101,8 +103,14 @@ typedef struct {
   int any_model;   /* some simulation calls the model torques */
 } ss_work;
 
-static int call(ss_batch_fn f, const double* const* in, const long* ss, const long* es, double* out, long n) {
-  return f(in, ss, es, out, 1, n, n);
+/* f over the n simulations: k inputs laid out as the engine's arrays, then the model blocks (one
+ * row for all: sample stride 0). */
+static int call(const ss_simulation* s, ss_batch_fn f, const double* const* in, int k, double* out, long n) {
+  const double* all[9];
+  long ss[9], es[9];
+  for (int b = 0; b < k; ++b) all[b] = in[b], ss[b] = 1, es[b] = n;
+  for (long m = 0; m < s->model_blocks; ++m) all[k + m] = s->model_block[m], ss[k + m] = 0, es[k + m] = 1;
+  return f(all, ss, es, out, 1, n, n);
 }
 
 static double peak_at(const ss_simulation* s, long i, int j, double speed) {
@@ -120,12 +128,15 @@ static double peak_at(const ss_simulation* s, long i, int j, double speed) {
 /* The motor speeds of state x (12 x n). */
 static void motor_speeds(const ss_simulation* s, ss_work* w, const double* x) {
   const long n = s->n;
-  for (long i = 0; i < n; ++i)
-    for (int r = 0; r < 6; ++r) {
-      double acc = 0.0;
-      for (int c = 0; c < 6; ++c) acc += s->motor_from_actuator[(r * 6 + c) * n + i] * x[(6 + c) * n + i];
-      w->speed[r * n + i] = acc;
+  for (int r = 0; r < 6; ++r) {
+    double* restrict out = w->speed + r * n;
+    for (long i = 0; i < n; ++i) out[i] = 0.0;
+    for (int c = 0; c < 6; ++c) {
+      const double* restrict g = s->motor_from_actuator + (r * 6 + c) * n;
+      const double* restrict v = x + (6 + c) * n;
+      for (long i = 0; i < n; ++i) out[i] += g[i] * v[i];
     }
+  }
 }
 
 /* The controller's command (6 x n) for state x at stage-grid index g. */
@@ -147,9 +158,7 @@ static int control(const ss_simulation* s, ss_work* w, const double* x, long g, 
       w->mdrive[i] = s->payload_ref_kg[g];
     }
     const double* in[5] = {w->mq, w->mq + 6 * n, w->u, w->mdrive, s->model_friction};
-    const long ss[5] = {1, 1, 1, 1, 1};
-    const long es[5] = {n, n, n, n, n};
-    if (call(s->motor_torques, in, ss, es, w->model_t, n)) return 1;
+    if (call(s, s->motor_torques, in, 5, w->model_t, n)) return 1;
   }
   for (long i = 0; i < n; ++i) {
     const int kind = s->controller[i];
@@ -220,9 +229,7 @@ static int derivative(const ss_simulation* s, ss_work* w, const double* x, long 
     w->pdrive[i] = isnan(p) ? s->payload_ref_kg[g] : p;
   }
   const double* in[5] = {x, x + 6 * n, w->torque, w->pdrive, s->plant_friction};
-  const long ss[5] = {1, 1, 1, 1, 1};
-  const long es[5] = {n, n, n, n, n};
-  if (call(s->forward_dynamics, in, ss, es, dx + 6 * n, n)) return 1;
+  if (call(s, s->forward_dynamics, in, 5, dx + 6 * n, n)) return 1;
   memcpy(dx, x + 6 * n, sizeof(double) * 6 * n);
   return 0;
 }
@@ -231,9 +238,7 @@ static int derivative(const ss_simulation* s, ss_work* w, const double* x, long 
 static int record(const ss_simulation* s, ss_work* w, long k) {
   const long n = s->n;
   const double* in[1] = {w->y};
-  const long ss[1] = {1};
-  const long es[1] = {n};
-  if (call(s->direct_kinematics, in, ss, es, w->dk, n)) return 1;
+  if (call(s, s->direct_kinematics, in, 1, w->dk, n)) return 1;
   const double* ref = s->tcp_ref_m + 3 * k;
   const double h = k > 0 ? s->tick_s[k] - s->tick_s[k - 1] : 0.0;
   for (long i = 0; i < n; ++i) {

@@ -287,6 +287,7 @@ def run_cases(
             delay=control.delay_samples,
             history=history,
             threads=threads,
+            model_inputs=machine.model_inputs,
         )
         wall += time.perf_counter() - started
         for name in ("tcp_error_peak_m", "tcp_error_square_integral", "saturated_s", "torque_peak_nm", "failed_tick"):

@@ -143,12 +143,8 @@ SIMULATION_COLUMNS = (
 
 
 def _simulated(machine: Machine, tasks, sizing, settings: dict[str, Any], catalog) -> dict[str, Any]:
-    """The variant simulated on its chosen drive trains; a note where it cannot be."""
-    if machine.parametric:
-        return {
-            "simulation_note": "not simulated: a geometry or mass variant runs on the parametric code, which has "
-            "no forward dynamics (generate its own code to simulate it)"
-        }
+    """The variant simulated on its chosen drive trains (on the baked or the parametric code, as it is
+    sized); a note where its state leaves the workspace."""
     motors = [s.chosen.motor for s in sizing.selections]
     friction = Friction.from_speed_scale(settings["friction_speed_scale_rad_s"], zero_means="off")
     control = ControlSettings(
