@@ -84,6 +84,20 @@ def test_discrete_control_matches_scipy_period_by_period(machine, short, chosen,
     assert errors[2] < errors[1] / 8  # fourth order: 16x per halving, less near scipy's own error
 
 
+def test_the_engine_clips_to_each_motors_peak_curve_at_its_speed(machine, trapezoid):
+    """The limits the C computes are the catalog curves at the motor speeds (numpy's interpolation),
+    and a too small M1 is clipped to them."""
+    motors, drive = motors_and_drive(machine, ("LI-0050", *CHOSEN[1:]))
+    run = simulate(machine, trapezoid, motors, controller="pd-ff", drive=drive)
+    for k, motor in enumerate(motors):
+        expected = motor.peak_torque_at(run.motor_speed_rad_s[:, k])
+        np.testing.assert_allclose(run.torque_limit_nm[:, k], expected, rtol=1e-12, atol=1e-12)
+    assert run.saturated[:, 0].any() and not run.saturated[:, 1:].any()
+    np.testing.assert_array_less(np.abs(run.torque_nm), run.torque_limit_nm * (1 + 1e-12) + 1e-15)
+    clipped = run.saturated[:, 0]
+    np.testing.assert_allclose(np.abs(run.torque_nm[clipped, 0]), run.torque_limit_nm[clipped, 0], rtol=1e-12)
+
+
 def test_the_parametric_code_simulates_as_the_baked_code(machine, trapezoid, chosen):
     """The engine passes the parametric code's model blocks to every kernel: on the reference
     geometry it runs the baked code's simulation."""

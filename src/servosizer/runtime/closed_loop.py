@@ -68,6 +68,7 @@ class _Simulation(ctypes.Structure):
             for name in (
                 "curve_speed_rad_s",
                 "curve_torque_nm",
+                "curve_slope",
                 "saturate",
                 "q0",
                 "qd0",
@@ -227,9 +228,13 @@ def _run_chunk(
         setattr(s, name, address(_lanes(getattr(cases, name), n)))
     s.plant_payload_kg = address(np.ascontiguousarray(cases.plant_payload_kg, dtype=float))
     s.current_lag_s = address(np.ascontiguousarray(cases.current_lag_s, dtype=float))
-    s.curve_points = cases.curve_speed_rad_s.shape[2]
-    s.curve_speed_rad_s = address(np.ascontiguousarray(cases.curve_speed_rad_s, dtype=float))
-    s.curve_torque_nm = address(np.ascontiguousarray(cases.curve_torque_nm, dtype=float))
+    speed, torque = (np.asarray(a, dtype=float) for a in (cases.curve_speed_rad_s, cases.curve_torque_nm))
+    rise, run = np.diff(torque, axis=2), np.diff(speed, axis=2)
+    slope = np.zeros_like(speed)
+    np.divide(rise, run, out=slope[:, :, :-1], where=run > 0)
+    s.curve_points = speed.shape[2]
+    for name, value in (("curve_speed_rad_s", speed), ("curve_torque_nm", torque), ("curve_slope", slope)):
+        setattr(s, name, address(np.ascontiguousarray(value.transpose(1, 2, 0))))
     s.history = trace.ctypes.data if trace is not None else None
     for name, array in outputs.items():
         setattr(s, name, array.ctypes.data)

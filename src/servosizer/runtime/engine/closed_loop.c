@@ -63,8 +63,10 @@ typedef struct {
   const double* model_friction;  /* 2 x n */
   const double* current_lag_s;   /* n: the current loop's time constant, 0 for none */
   long curve_points;             /* points per peak curve */
-  const double* curve_speed_rad_s; /* n x 6 x curve_points, increasing */
-  const double* curve_torque_nm;   /* n x 6 x curve_points */
+  const double* curve_speed_rad_s; /* 6 x curve_points x n, increasing along the points */
+  const double* curve_torque_nm;   /* 6 x curve_points x n */
+  const double* curve_slope;       /* 6 x curve_points x n: N m per rad/s of the segment from each
+                                      point (0 for the last and for repeated points) */
   const int* saturate;           /* n: 0 applies the command unclipped */
   const double* q0;              /* 6 x n */
   const double* qd0;             /* 6 x n */
@@ -111,18 +113,6 @@ static int call(const ss_simulation* s, ss_batch_fn f, const double* const* in, 
   for (int b = 0; b < k; ++b) all[b] = in[b], ss[b] = 1, es[b] = n;
   for (long m = 0; m < s->model_blocks; ++m) all[k + m] = s->model_block[m], ss[k + m] = 0, es[k + m] = 1;
   return f(all, ss, es, out, 1, n, n);
-}
-
-static double peak_at(const ss_simulation* s, long i, int j, double speed) {
-  const long p = s->curve_points;
-  const double* v = s->curve_speed_rad_s + (i * 6 + j) * p;
-  const double* t = s->curve_torque_nm + (i * 6 + j) * p;
-  const double w = fabs(speed);
-  if (w > v[p - 1] * (1.0 + 1e-12)) return 0.0;
-  if (w <= v[0]) return t[0];
-  for (long m = 1; m < p; ++m)
-    if (w <= v[m]) return t[m - 1] + (t[m] - t[m - 1]) * (w - v[m - 1]) / (v[m] - v[m - 1]);
-  return t[p - 1];
 }
 
 /* The motor speeds of state x (12 x n). */
@@ -189,16 +179,33 @@ static int control(const ss_simulation* s, ss_work* w, const double* x, long g, 
   return 0;
 }
 
-/* The torque limit and the clipped torque for the target, at the motor speeds in w->speed. */
+/* The torque limit (each motor's peak curve at |speed|, linear between its points, 0 beyond the
+ * last) and the clipped torque for the target, at the motor speeds in w->speed; branch-free over
+ * the simulations so that it vectorises. */
 static void saturate(const ss_simulation* s, ss_work* w) {
-  const long n = s->n;
-  for (long i = 0; i < n; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const double limit = peak_at(s, i, j, w->speed[j * n + i]);
-      const double t = w->target[j * n + i];
-      w->limit[j * n + i] = limit;
-      w->torque[j * n + i] = s->saturate[i] ? (t > limit ? limit : (t < -limit ? -limit : t)) : t;
+  const long n = s->n, p = s->curve_points;
+  for (int j = 0; j < 6; ++j) {
+    const double* restrict v = s->curve_speed_rad_s + j * p * n;
+    const double* restrict t = s->curve_torque_nm + j * p * n;
+    const double* restrict k = s->curve_slope + j * p * n;
+    const double* restrict speed = w->speed + j * n;
+    const double* restrict target = w->target + j * n;
+    double* restrict limit = w->limit + j * n;
+    double* restrict torque = w->torque + j * n;
+    for (long i = 0; i < n; ++i) {
+      const double a = fabs(speed[i]);
+      double peak = t[i];
+      for (long m = 0; m < p; ++m) {
+        const double from = v[m * n + i];
+        peak = a > from ? t[m * n + i] + k[m * n + i] * (a - from) : peak;
+      }
+      peak = a > v[(p - 1) * n + i] * (1.0 + 1e-12) ? 0.0 : peak;
+      limit[i] = peak;
+      const double x = target[i];
+      const double clipped = x > peak ? peak : (x < -peak ? -peak : x);
+      torque[i] = s->saturate[i] ? clipped : x;
     }
+  }
 }
 
 /* The lag's output dt after the tick, toward the held command. */
@@ -286,7 +293,7 @@ static int at_tick(const ss_simulation* s, ss_work* w, long k) {
   return record(s, w, k);
 }
 
-/* A non-finite derivative marks its simulation failed in period k; it is then held still. */
+/* A non-finite new state marks its simulation failed in period k; it is then held still. */
 static void quarantine(const ss_simulation* s, const double* dx, long k) {
   const long n = s->n;
   for (long i = 0; i < n; ++i) {
@@ -307,13 +314,12 @@ static int step(const ss_simulation* s, ss_work* w, long k, long sub, double h, 
   if (derivative(s, w, x, g + 1, t_in_period + 0.5 * h, w->k[2])) return 1;
   for (long e = 0; e < m; ++e) x[e] = y[e] + h * w->k[2][e];
   if (derivative(s, w, x, g + 2, t_in_period + h, w->k[3])) return 1;
-  for (int r = 0; r < 4; ++r) quarantine(s, w->k[r], k);
+  for (long e = 0; e < m; ++e)
+    x[e] = y[e] + h / 6.0 * (w->k[0][e] + 2.0 * w->k[1][e] + 2.0 * w->k[2][e] + w->k[3][e]);
+  quarantine(s, x, k);
   for (long j = 0; j < 12; ++j)
-    for (long i = 0; i < n; ++i) {
-      const long e = j * n + i;
-      if (s->failed_tick[i] < 0)
-        y[e] += h / 6.0 * (w->k[0][e] + 2.0 * w->k[1][e] + 2.0 * w->k[2][e] + w->k[3][e]);
-    }
+    for (long i = 0; i < n; ++i)
+      if (s->failed_tick[i] < 0) y[j * n + i] = x[j * n + i];
   return 0;
 }
 
