@@ -15,9 +15,9 @@ from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DynamicsOptions, Friction, Machine
 from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, Grid, run_engine
-from servosizer.studies.simulation.compiled import Case, Nominal, run_cases
+from servosizer.studies.simulation.compiled import Case, Nominal, run_cases, simulate_compiled
 from servosizer.studies.simulation.controllers import Gains
-from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, simulate
+from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, SimulationError, simulate
 
 from .conftest import ROOT
 from .energy import energy_and_rate
@@ -194,6 +194,24 @@ def test_a_batch_equals_its_cases_run_alone(machine, trapezoid, chosen):
     # a heavier payload than the controller assumes costs computed torque its exactness
     exact = run_cases(machine, trapezoid, nominal, [Case(controller="computed-torque")], control).result
     assert batch.tcp_error_peak_m[2] > 1.5 * exact.tcp_error_peak_m[0]
+
+
+def test_a_case_that_leaves_the_workspace_is_flagged_and_the_others_go_on(machine, trapezoid, chosen):
+    """Unpowered, the arm falls until its loops cannot close: that lane is held and flagged with its
+    period; its neighbour in the lockstep runs as it does alone."""
+    motors, drive = chosen
+    nominal = Nominal("pd-ff", Gains(), motors, drive, Friction.smooth(0.5))
+    control = ControlSettings()
+    both = run_cases(machine, trapezoid, nominal, [Case(controller="unpowered"), Case()], control)
+    alone = run_cases(machine, trapezoid, nominal, [Case()], control)
+    assert both.result.failed_tick[0] > 0 and both.result.failed_tick[1] == -1
+    assert both.ticks[both.result.failed_tick[0]] < trapezoid.t[-1]
+    assert both.result.tcp_error_peak_m[1] == pytest.approx(alone.result.tcp_error_peak_m[0], rel=1e-9)
+    with pytest.raises(SimulationError, match="leaves the workspace"):
+        simulate_compiled(
+            machine, trapezoid, motors, controller="unpowered", gains=Gains(), drive=drive,
+            friction=Friction.smooth(0.5), control=control,
+        )  # fmt: skip
 
 
 def test_the_plant_payload_is_what_the_motors_carry(machine, trapezoid, chosen):
