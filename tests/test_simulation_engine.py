@@ -268,10 +268,26 @@ def test_simulate_batch_writes_a_row_per_case_in_order(tmp_path):
     ],
 )
 def test_bad_cases_files_are_refused_naming_line_and_column(tmp_path, text, message):
+    """Each bad file is refused (exit 1) naming where, before any simulation, and nothing is written."""
     cases = tmp_path / "cases.csv"
     cases.write_text(text)
     out = tmp_path / "batch"
     result = CliRunner().invoke(main, ["simulate", "--batch", str(cases), "--out", str(out)])
     assert result.exit_code == 1, result.output
     assert message in result.output
+    assert not out.exists()
+
+
+def test_batch_options_that_do_not_belong_together_are_refused(tmp_path):
+    out = tmp_path / "batch"
+    missing = CliRunner().invoke(main, ["simulate", "--batch", str(tmp_path / "none.csv"), "--out", str(out)])
+    assert missing.exit_code == 1 and "none.csv: cannot be read" in missing.output
+    cases = tmp_path / "cases.csv"
+    cases.write_text("bandwidth_hz\n10\n")
+    scipy = CliRunner().invoke(main, ["simulate", "--batch", str(cases), "--engine", "scipy", "--out", str(out)])
+    assert scipy.exit_code == 2 and "--batch runs on the compiled engine" in scipy.output
+    lag = CliRunner().invoke(
+        main, ["simulate", "--control", "continuous", "--current-loop-hz", "300", "--out", str(out)]
+    )
+    assert lag.exit_code == 2 and "belong to the discrete control" in lag.output
     assert not out.exists()
