@@ -23,7 +23,7 @@ from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, EngineResult
 from servosizer.sizing.catalog import Motor
 
 from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
-from .controllers import Gains, PlantModel, make_controller
+from .controllers import Controller, Gains, PlantModel, make_controller
 
 #: h x (the stiffest rate) per RK4 substep: RK4's amplification there is 0.375 against exp(-1) = 0.368.
 STIFFNESS_PER_SUBSTEP = 1.0
@@ -141,7 +141,7 @@ def _lanes(
     payload0 = reference.payload_at(reference.t[0])
     lanes = []
     drives: dict[tuple[str, ...], tuple[DriveParameters, list[Motor]]] = {}
-    controllers: dict[tuple, object] = {}
+    controllers: dict[tuple, Controller] = {}
     rates: dict[tuple, float] = {}
     for index, case in enumerate(cases):
         names = case.motors or tuple(m.name for m in nominal.motors)
@@ -173,8 +173,8 @@ def _lanes(
                 model = PlantModel(machine, drive, nominal.friction)
                 controllers[key] = make_controller(kind, model, gains, q0, payload0)
             made = controllers[key]
-            kp, kd = made.engine_gains()  # type: ignore[attr-defined]
-            describe = made.describe()  # type: ignore[attr-defined]
+            kp, kd = made.engine_gains()
+            describe = made.describe()
         if case.friction_speed_scale_rad_s is None:
             plant_friction = nominal.friction
         else:
@@ -292,10 +292,10 @@ def run_cases(
         wall += time.perf_counter() - started
         for name in ("tcp_error_peak_m", "tcp_error_square_integral", "saturated_s", "torque_peak_nm", "failed_tick"):
             getattr(result, name)[where] = getattr(part, name)
-        if history:
+        if part.history is not None:
             if result.history is None:
-                result.history = {k: np.zeros((ticks.size, n, 6)) for k in part.history}  # type: ignore[union-attr]
-            for k, v in part.history.items():  # type: ignore[union-attr]
+                result.history = {k: np.zeros((ticks.size, n, 6)) for k in part.history}
+            for k, v in part.history.items():
                 result.history[k][:, where] = v
         result.evaluations = max(result.evaluations, part.evaluations)
     return BatchRun(result, per_case, ticks, lanes, wall)
