@@ -10,7 +10,6 @@ simulations on threads, and hands back the histories and per-simulation figures.
 from __future__ import annotations
 
 import ctypes
-import itertools
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cache
@@ -24,6 +23,8 @@ from .library import ALIGN, ModelLibrary, default_threads
 ENGINE_MODULE = "servosizer._simulation_lib"
 #: Controller codes of the engine (its enum).
 CONTROLLER_CODES = {"pd": 0, "pd-ff": 1, "computed-torque": 2, "unpowered": 3}
+#: Simulations per engine call: a multiple of the kernels' block whose working set stays in cache.
+CHUNK_LANES = 4 * ALIGN
 #: The history's fields, each (ticks + 1, 6, n).
 HISTORY_FIELDS = ("q", "qd", "command_nm", "torque_nm", "limit_nm", "motor_speed_rad_s")
 
@@ -265,11 +266,10 @@ def run_engine(
         raise ValueError(f"the control delay must be 0 or 1 sample, got {delay}")
     n = cases.n
     threads = default_threads() if threads is None else max(1, threads)
-    edges = [0, n]
-    if threads > 1 and n >= 2 * ALIGN:
-        edges = sorted({min(n, int(e) // ALIGN * ALIGN) for e in np.linspace(0, n, threads + 1)} | {n})
-    chunks = list(itertools.pairwise(edges))
-    with ThreadPoolExecutor(len(chunks)) as pool:
+    # Chunks of at most CHUNK_LANES simulations keep a chunk's state and work arrays in cache (a
+    # 10 000-lane chunk streams ~10 MB per kernel call); they are shared out over the threads.
+    chunks = [(start, min(n, start + CHUNK_LANES)) for start in range(0, n, CHUNK_LANES)]
+    with ThreadPoolExecutor(min(threads, len(chunks))) as pool:
         parts = list(
             pool.map(
                 lambda c: _run_chunk(library, model_inputs or {}, grid, cases.chunk(*c), discrete, delay, history),
