@@ -41,10 +41,12 @@ def simulation_benchmark(machine: Machine, console: Console, batch: int = 10_000
     sizing = select_motors(machine, tasks, load_catalog())
     motors = [s.chosen.motor for s in sizing.selections]
     drive = sizing.drive
-    floor_single_ns = _forward_ns(machine, task.q[0], drive, 1)
-    floor_batch_ns = _forward_ns(machine, task.q[0], drive, 512)
+    # This VM's speed drifts by tens of percent over minutes: each floor is timed right before and
+    # right after the runs it divides, and the mean taken.
     single: dict[str, dict[str, float]] = {}
+    floors_single = []
     for controller in CONTROLLERS:
+        floor_single_ns = _forward_ns(machine, task.q[0], drive, 1)
         console.print(f"simulating the reference task ({task.name}, {task.duration_s:.2f} s) under {controller} …")
         row: dict[str, float] = {}
         for label, control in (("discrete", ControlSettings()), ("continuous", ControlSettings(discrete=False))):
@@ -57,6 +59,10 @@ def simulation_benchmark(machine: Machine, console: Console, batch: int = 10_000
             row[f"compiled_{label}_sim_s_per_wall_s"] = task.duration_s / wall
             row[f"compiled_{label}_floor_ratio"] = wall / (evaluations * floor_single_ns * 1e-9)
             row[f"compiled_{label}_substeps"] = result.integrator["substeps"]
+        after = _forward_ns(machine, task.q[0], drive, 1)
+        for label in ("discrete", "continuous"):
+            row[f"compiled_{label}_floor_ratio"] *= floor_single_ns / (0.5 * (floor_single_ns + after))
+        floors_single.append(0.5 * (floor_single_ns + after))
         scipy = simulate(
             machine, task, motors, controller=controller, drive=drive, engine="scipy",
             control=ControlSettings(discrete=False),
@@ -74,15 +80,17 @@ def simulation_benchmark(machine: Machine, console: Console, batch: int = 10_000
         for b, z in zip(rng.uniform(2.0, 40.0, batch), rng.uniform(0.5, 1.5, batch), strict=True)
     ]
     nominal = Nominal("pd-ff", Gains(), motors, drive, Friction.smooth(0.5))
+    before = _forward_ns(machine, task.q[0], drive, 512)
     started = time.perf_counter()
     run = run_cases(machine, task, nominal, cases, ControlSettings(), threads=1)
     wall = time.perf_counter() - started
+    floor_batch_ns = 0.5 * (before + _forward_ns(machine, task.q[0], drive, 512))
     periods = run.ticks.size - 1
     steps = periods * int(run.substeps.max())
     out = {
         "task": task.name,
         "duration_s": task.duration_s,
-        "forward_kernel_ns_single_sample": floor_single_ns,
+        "forward_kernel_ns_single_sample": float(np.mean(floors_single)),
         "forward_kernel_ns_per_sample_batched": floor_batch_ns,
         "single": single,
         "batch": {
