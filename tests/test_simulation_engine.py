@@ -72,16 +72,18 @@ def test_discrete_control_matches_scipy_period_by_period(machine, short, chosen,
     reference = simulate(
         machine, short, motors, controller=controller, drive=drive, engine="scipy", control=control, integrator=TIGHT
     )
-    errors = []
+    errors, torque_errors = [], []
     for substeps in (None, 4, 8):
         run = simulate(machine, short, motors, controller=controller, drive=drive, control=control, substeps=substeps)
         np.testing.assert_allclose(run.t, reference.t, rtol=0, atol=1e-12)
         errors.append(np.abs(run.q - reference.q).max())
+        torque_errors.append(np.abs(run.torque_command_nm - reference.torque_command_nm).max())
         if substeps is None:
             assert np.abs(run.tcp_error_m - reference.tcp_error_m).max() < 1e-8
             np.testing.assert_allclose(run.torque_command_nm, reference.torque_command_nm, rtol=0, atol=1e-4)
             np.testing.assert_allclose(run.torque_nm, reference.torque_nm, rtol=0, atol=1e-4)
     assert errors[2] < errors[1] / 8  # fourth order: 16x per halving, less near scipy's own error
+    assert torque_errors[2] < torque_errors[0] / 10  # the torques' 1e-4 is the step's: (8 / 3)^4 = 50
 
 
 def test_the_engine_clips_to_each_motors_peak_curve_at_its_speed(machine, trapezoid):
@@ -215,8 +217,8 @@ def test_a_case_that_leaves_the_workspace_is_flagged_and_the_others_go_on(machin
 
 
 def test_the_plant_payload_is_what_the_motors_carry(machine, trapezoid, chosen):
-    """The peak torques of a heavier payload equal the inverse dynamics of the motion with it (PD-FF,
-    the feed-forward assumes the task's payload: the difference is the extra load)."""
+    """Computed torque with the task's payload gives the inverse dynamics of the motion as its peak
+    torques; a heavier payload than its model assumes loads the arm's motors more."""
     motors, drive = chosen
     control = ControlSettings(discrete=False)
     nominal = Nominal("computed-torque", Gains(), motors, drive, Friction.smooth(0.5))

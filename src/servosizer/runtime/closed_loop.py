@@ -99,6 +99,8 @@ def engine_library() -> ctypes.CDLL:
     library = ctypes.CDLL(str(path))
     library.ss_simulate.restype = ctypes.c_int
     library.ss_simulate.argtypes = [ctypes.POINTER(_Simulation)]
+    library.ss_kernel_ns.restype = ctypes.c_double
+    library.ss_kernel_ns.argtypes = [_p, ctypes.POINTER(ctypes.c_void_p), *(ctypes.c_long,) * 4, _p]
     return library
 
 
@@ -171,7 +173,7 @@ class EngineResult:
     evaluations: int  # forward-dynamics evaluations per simulation
 
 
-def _lanes(array: np.ndarray, n: int) -> np.ndarray:
+def _lane_major(array: np.ndarray, n: int) -> np.ndarray:
     """(n, ...) -> (elements, n) contiguous: element j of simulation i at [j, i]."""
     return np.ascontiguousarray(np.asarray(array, dtype=float).reshape(n, -1).T)
 
@@ -224,9 +226,9 @@ def _run_chunk(
     s.controller = address(np.ascontiguousarray(cases.controller, dtype=np.int32))
     s.saturate = address(np.ascontiguousarray(cases.saturate, dtype=np.int32))
     for name in ("kp", "kd", "motor_from_actuator", "plant_drive", "plant_friction", "model_drive", "model_friction"):
-        setattr(s, name, address(_lanes(getattr(cases, name), n)))
+        setattr(s, name, address(_lane_major(getattr(cases, name), n)))
     for name in ("q0", "qd0"):
-        setattr(s, name, address(_lanes(getattr(cases, name), n)))
+        setattr(s, name, address(_lane_major(getattr(cases, name), n)))
     s.plant_payload_kg = address(np.ascontiguousarray(cases.plant_payload_kg, dtype=float))
     s.current_lag_s = address(np.ascontiguousarray(cases.current_lag_s, dtype=float))
     speed, torque = (np.asarray(a, dtype=float) for a in (cases.curve_speed_rad_s, cases.curve_torque_nm))
@@ -300,7 +302,6 @@ def kernel_ns(function, inputs: list[np.ndarray], calls: int, repeats: int = 5) 
     lanes = [np.ascontiguousarray(np.asarray(x, dtype=float).T) for x in inputs]
     pointers = (ctypes.c_void_p * len(lanes))(*[a.ctypes.data for a in lanes])
     out = np.empty((len(function.info.outputs), n))
-    library = engine_library()
-    library.ss_kernel_ns.restype = ctypes.c_double
-    library.ss_kernel_ns.argtypes = [_p, ctypes.POINTER(ctypes.c_void_p), *(ctypes.c_long,) * 4, _p]
-    return float(library.ss_kernel_ns(function.address, pointers, len(lanes), n, calls, repeats, out.ctypes.data))
+    return float(
+        engine_library().ss_kernel_ns(function.address, pointers, len(lanes), n, calls, repeats, out.ctypes.data)
+    )

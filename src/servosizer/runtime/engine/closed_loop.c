@@ -396,14 +396,8 @@ SS_EXPORT int ss_simulate(ss_simulation* s) {
     const double h = period / (double)s->substeps;
     for (long sub = 0; sub < s->substeps && !status; ++sub) status = step(s, &w, k, sub, h, sub * h);
     if (s->discrete) {
-      for (long i = 0; i < n; ++i) {
-        const double tau = s->current_lag_s[i];
-        const double decay = tau > 0.0 ? exp(-period / tau) : 0.0;
-        for (int j = 0; j < 6; ++j) {
-          const double c = w.held[j * n + i];
-          w.lag[j * n + i] = c + (w.lag[j * n + i] - c) * decay;
-        }
-      }
+      lagged(s, &w, period); /* the current loop's output at the next tick */
+      memcpy(w.lag, w.target, sizeof(double) * 6 * n);
     }
     s->evaluations += 4 * s->substeps;
   }

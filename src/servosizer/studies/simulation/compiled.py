@@ -104,8 +104,9 @@ def peak_curves(motors_per_case: list[list[Motor]]) -> tuple[np.ndarray, np.ndar
     return speed, torque
 
 
-def _friction_block(friction: Friction) -> np.ndarray:
-    return np.array([0.0 if friction.mode == "off" else 1.0, friction.speed_scale_rad_s])
+def _friction_block(machine: Machine, friction: Friction) -> np.ndarray:
+    """The generated dynamics' friction block (one row) for this rule."""
+    return DynamicsOptions(friction=friction).input_blocks(machine.model, 1)[1][0]
 
 
 def _rotor_swap(drive: DriveParameters, nominal: list[Motor], motors: list[Motor]) -> DriveParameters:
@@ -120,6 +121,7 @@ class _Lane:
     controller: int
     kp: np.ndarray
     kd: np.ndarray
+    motor_set: tuple[str, ...]  # the key of its drive and motors (shared by many lanes)
     drive: DriveParameters
     motors: list[Motor]
     plant_payload_kg: float
@@ -192,6 +194,7 @@ def _lanes(
                 CONTROLLER_CODES[kind],
                 kp,
                 kd,
+                names,
                 drive,
                 motors,
                 math.nan if case.payload_kg is None else float(case.payload_kg),
@@ -206,23 +209,32 @@ def _lanes(
 def _cases_arrays(
     machine: Machine, reference: Reference, lanes: list[_Lane], nominal: Nominal, control: ControlSettings
 ) -> Cases:
+    """The engine's per-simulation arrays; what depends on the motors is made once per motor set."""
     n = len(lanes)
     q0, qd0 = reference.position(reference.t[0]), reference.position(reference.t[0], 1)
-    speed, torque = peak_curves([lane.motors for lane in lanes])
-    model_friction = _friction_block(nominal.friction)
+    first: dict[tuple[str, ...], _Lane] = {}
+    for lane in lanes:
+        first.setdefault(lane.motor_set, lane)
+    sets = list(first)
+    position = {key: k for k, key in enumerate(sets)}
+    which = np.array([position[lane.motor_set] for lane in lanes])
+    speed, torque = peak_curves([first[key].motors for key in sets])
+    drive = np.array([first[key].drive.vector() for key in sets])
+    motor_from_actuator = np.array([np.linalg.inv(first[key].drive.actuator_from_motor()) for key in sets])
+    frictions = {f: _friction_block(machine, f) for f in {lane.plant_friction for lane in lanes} | {nominal.friction}}
     return Cases(
         controller=np.array([lane.controller for lane in lanes], dtype=np.int32),
         kp=np.array([lane.kp for lane in lanes]),
         kd=np.array([lane.kd for lane in lanes]),
-        motor_from_actuator=np.array([np.linalg.inv(lane.drive.actuator_from_motor()) for lane in lanes]),
-        plant_drive=np.array([lane.drive.vector() for lane in lanes]),
+        motor_from_actuator=motor_from_actuator[which],
+        plant_drive=drive[which],
         plant_payload_kg=np.array([lane.plant_payload_kg for lane in lanes]),
-        plant_friction=np.array([_friction_block(lane.plant_friction) for lane in lanes]),
-        model_drive=np.array([lane.drive.vector() for lane in lanes]),
-        model_friction=np.tile(model_friction, (n, 1)),
+        plant_friction=np.array([frictions[lane.plant_friction] for lane in lanes]),
+        model_drive=drive[which],
+        model_friction=np.tile(frictions[nominal.friction], (n, 1)),
         current_lag_s=np.full(n, control.current_lag_s if control.discrete else 0.0),
-        curve_speed_rad_s=speed,
-        curve_torque_nm=torque,
+        curve_speed_rad_s=speed[which],
+        curve_torque_nm=torque[which],
         saturate=np.ones(n, dtype=np.int32),
         q0=np.tile(q0, (n, 1)),
         qd0=np.tile(qd0, (n, 1)),
@@ -234,6 +246,7 @@ class BatchRun:
     """A batch's engine results, per case, with the substeps each case ran at."""
 
     result: EngineResult
+    reference: Reference
     substeps: np.ndarray  # (n,)
     ticks: np.ndarray
     lanes: list[_Lane]
@@ -298,7 +311,7 @@ def run_cases(
             for k, v in part.history.items():
                 result.history[k][:, where] = v
         result.evaluations = max(result.evaluations, part.evaluations)
-    return BatchRun(result, per_case, ticks, lanes, wall)
+    return BatchRun(result, reference, per_case, ticks, lanes, wall)
 
 
 def simulate_compiled(
@@ -324,7 +337,7 @@ def simulate_compiled(
             f"at t = {run.ticks[failed]:.4f} s the simulated state leaves the workspace (the loops cannot be "
             f"closed): q = {np.round(history['q'][failed, 0], 5).tolist()}"
         )
-    reference = Reference.from_task(task)
+    reference = run.reference
     t = run.ticks
     q = history["q"][:, 0]
     q_ref = reference.position(t)
