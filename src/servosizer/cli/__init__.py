@@ -8,9 +8,10 @@ import signal
 
 import click
 
+from servosizer.io.errors import InputError
 from servosizer.io.files import Terminated, request_stop
 
-from .common import INPUT_ERRORS
+from .common import error_line
 
 #: Every command, imported when it runs (or is listed): ``size`` need not load the optimiser, the
 #: integrators, the cluster or the build step.
@@ -49,8 +50,8 @@ class Commands(click.Group):
         signal.signal(signal.SIGTERM, _stop)
         try:
             return super().invoke(ctx)
-        except (*INPUT_ERRORS, OSError) as error:
-            click.echo(f"error: {error}", err=True)
+        except InputError as error:
+            click.echo(f"error: {error_line(error)}", err=True)
             ctx.exit(1)
         except KeyboardInterrupt:
             click.echo("interrupted: the output in progress was not written, no partial file is left", err=True)

@@ -12,7 +12,8 @@ from pathlib import Path
 
 import click
 
-from servosizer.model import ModelError, load_model
+from servosizer.io.errors import InputError
+from servosizer.model import load_model
 from servosizer.runtime.machine import default_code_dir
 
 from .common import fail, load_machine
@@ -79,7 +80,7 @@ def generate(
             model, target, build=not no_compile, functions=chosen, parametric=parametric
         )
         total = time.perf_counter() - start
-    except (ModelError, build.GeneratorVersionError, RuntimeError, ValueError) as error:
+    except (InputError, build.GeneratorVersionError, RuntimeError) as error:
         fail(str(error))
     ops = ", ".join(f"{s.name} {s.n_operations}" for s in generated.signatures)
     click.echo(f"generated {len(generated.files)} files for model '{model.name}' in {target}")

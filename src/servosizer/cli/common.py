@@ -13,31 +13,34 @@ import click
 from rich.console import Console
 from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
+from servosizer.io.errors import InputError
 from servosizer.io.files import check_output_directory, check_stop, write_directory_atomically
-from servosizer.io.tables import TableError
-from servosizer.model import ModelError
-from servosizer.motion.task_file import TaskError, TaskFile, load_tasks
+from servosizer.motion.task_file import TaskFile, load_tasks
 from servosizer.motion.task_motion import MAX_SAMPLES, TaskMotion, task_motions
 from servosizer.runtime import Machine
-from servosizer.runtime.checks import KinematicsError
-from servosizer.runtime.library import StaleCodeError
-from servosizer.sizing.catalog import Catalog, CatalogError, load_catalog
-from servosizer.sizing.selection import SizingError
+from servosizer.sizing.catalog import Catalog, load_catalog
 
 from .options import PARAMETRIC_KEY
 
-#: Errors a command reports as bad input (exit 1), without a traceback.
-INPUT_ERRORS = (
-    ModelError,
-    KinematicsError,
-    StaleCodeError,
-    TableError,
-    CatalogError,
-    TaskError,
-    SizingError,
-    ValueError,
-    RecursionError,  # a TOML file nested beyond reason
-)
+#: The options of the command line that set a field an input error may name.
+FIELD_OPTIONS = {
+    "motors": "--motors",
+    "max_samples": "--max-samples",
+    "max_variants": "--max-variants",
+    "parametric": "--parametric",
+    "friction_speed_scale_rad_s": "--friction-speed-scale",
+    "free": "--free",
+    "bounds": "--bounds",
+    "inertia_ratio_max": "--inertia-ratio-max",
+    "losses": "--losses",
+}
+
+
+def error_line(error: InputError) -> str:
+    """An input error in one line, with the command-line option that sets the field it names."""
+    text = "; ".join(line.strip() for line in str(error).splitlines() if line.strip())
+    option = FIELD_OPTIONS.get(error.location.field or "")
+    return f"{text} ({option})" if option and option not in text else text
 
 
 def fail(message: str) -> NoReturn:
@@ -116,7 +119,7 @@ def run_study(
     exit 1 and nothing written; an output directory that is not ours, or not writable, is refused
     before any work.
     """
-    check_output_directory(out_dir)
+    check_output_directory(out_dir, "--out")
     machine = load_machine(model_path, code_dir)
     columns = columns or (SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn())
     try:

@@ -60,7 +60,7 @@ def _table_command(path: str, output: str, evaluate: Callable) -> None:
             detail = str(error).removeprefix(f"sample {error.sample}: ")
             raise TableError(f"{path}: row {row + 1} (line {data_line(path, row)}): {detail}") from None
 
-    check_output_file(output)
+    check_output_file(output, "-o")
     rows = transform_table(path, output, checked)
     click.echo(f"wrote {rows} rows to {output}")
 

@@ -8,6 +8,7 @@ import click
 from rich.console import Console
 from rich.table import Table as RichTable
 
+from servosizer.io.errors import InputError
 from servosizer.io.toml_input import read_toml
 from servosizer.motion.path import first_linear_move
 from servosizer.report.bundle import batch_files, optimization_files, simulation_files
@@ -151,7 +152,7 @@ def simulate_command(
             delay_samples=delay_samples,
             current_loop_hz=current_loop_hz,
         )
-    except ValueError as error:
+    except InputError as error:
         raise click.UsageError(str(error)) from None
     if batch_path is not None and engine != "compiled":
         raise click.UsageError("--batch runs on the compiled engine: drop --engine scipy")
@@ -300,7 +301,7 @@ def optimize(
         if study in ("both", "timing"):
             found = first_linear_move(machine, inputs.task_file, tasks[0])
             if found is None:
-                raise ValueError(f"{inputs.task_file.source}: task {tasks[0].name!r} has no linear move to time")
+                raise InputError(f"{inputs.task_file.source}: task {tasks[0].name!r} has no linear move to time")
             path, move = found
             inputs.say("timing: fastest triangle, trapezoid, time-optimal, grid search")
             given = (move.acceleration_m_s2, move.speed_m_s)

@@ -101,7 +101,7 @@ def workspace_map_command(
     for name, (low, high) in (("--x", x_range), ("--y", y_range)):
         if not low < high:
             fail(f"{name} {low:g} {high:g}: the range must run from low to high")
-    check_output_directory(out_dir)
+    check_output_directory(out_dir, "--out")
     machine = load_machine(model_path, code_dir)
     primitive = Primitive(length_m=length, acceleration_m_s2=acceleration, speed_m_s=speed, payload_kg=payload)
     result = workspace_map(machine, np.linspace(*x_range, points), np.linspace(*y_range, points), z_m, primitive)

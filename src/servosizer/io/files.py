@@ -23,13 +23,18 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import BinaryIO
 
+from .errors import InputError
+
 #: The file that marks a directory as servosizer's output (its content: what wrote it).
 MARKER = ".servosizer-output"
 _TEMPORARY = re.compile(r"^\.(?P<name>.+)\.(?:tmp|new|old)-(?P<pid>\d+)-")
 
 
-class OutputError(OSError):
-    """An output path that cannot be written without harm: named, nothing written."""
+class OutputError(InputError):
+    """An output path that cannot be written without harm, or whose writing failed: named, nothing written."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(message, field="out")
 
 
 class Terminated(BaseException):
@@ -123,6 +128,9 @@ def atomic_output(path: str | Path) -> Iterator[BinaryIO]:
         os.chmod(temporary, 0o644)
         check_stop()
         os.replace(temporary, target)
+    except OSError as error:
+        Path(temporary).unlink(missing_ok=True)
+        raise OutputError(f"{path}: cannot write ({error.strerror or error}); nothing was written") from error
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise
@@ -139,14 +147,14 @@ def write_text_atomically(path: str | Path, text: str) -> None:
     write_bytes_atomically(path, text.encode())
 
 
-def check_output_file(path: str | Path, what: str = "-o") -> None:
+def check_output_file(path: str | Path, what: str = "output file") -> None:
     """Refuse, before any work, an output file that cannot be written: a directory, or a place not writable."""
     target, through = _resolved_file_target(path)
     if not through:
         _check_creatable(target, f"{what} {path}")
 
 
-def check_output_directory(out_dir: str | Path, what: str = "--out") -> Path:
+def check_output_directory(out_dir: str | Path, what: str = "output directory") -> Path:
     """Refuse, before any work, an output directory that is not ours or that cannot be written.
 
     Ours: absent, empty, or holding ``MARKER``. Returns the resolved path.
@@ -204,6 +212,9 @@ def write_directory_atomically(out_dir: str | Path, files: dict[str, bytes], com
             shutil.rmtree(retired, ignore_errors=True)
         else:
             staging.rename(target)
+    except OSError as error:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise OutputError(f"{out_dir}: cannot write ({error.strerror or error}); nothing was written") from error
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise

@@ -19,13 +19,14 @@ import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.csv as pacsv
 
+from .errors import InputError
 from .files import atomic_output, check_stop
 
 #: Bytes of CSV text per chunk (about 10⁵ rows of a dynamics file).
 BLOCK_BYTES = 8 << 20
 
 
-class TableError(ValueError):
+class TableError(InputError):
     """A CSV file that cannot be used: missing column, unparsable number, short row, not UTF-8 text."""
 
 

@@ -9,6 +9,8 @@ from typing import Any, TypeVar
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
+from .errors import InputError, Location
+
 
 class StrictModel(BaseModel):
     """The base of every input file's schema: unknown fields refused, no coercion (``true`` is not 1,
@@ -20,32 +22,34 @@ class StrictModel(BaseModel):
 SchemaT = TypeVar("SchemaT", bound=BaseModel)
 
 
-def read_text(path: str | Path, error: type[ValueError], what: str) -> str:
+def read_text(path: str | Path, error: type[InputError], what: str) -> str:
     """A text file's content (UTF-8, a byte-order mark accepted); unreadable files raise ``error``."""
     source = str(path)
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
-        raise error(f"{source}: cannot read {what}: {exc.strerror or exc}") from None
+        raise error(f"{source}: cannot read {what}: {exc.strerror or exc}", file=source) from None
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
-        raise error(f"{source}: line {line} of the {what} is not UTF-8 text; save the file as UTF-8") from None
+        raise error(
+            f"{source}: line {line} of the {what} is not UTF-8 text; save the file as UTF-8", file=source, row=line
+        ) from None
 
 
-def read_toml(path: str | Path, error: type[ValueError], what: str) -> dict[str, Any]:
+def read_toml(path: str | Path, error: type[InputError], what: str) -> dict[str, Any]:
     """Parse a TOML file; unreadable or malformed files raise ``error`` naming the file."""
     return parse_toml(read_text(path, error, what), str(path), error)
 
 
-def parse_toml(text: str, source: str, error: type[ValueError]) -> dict[str, Any]:
+def parse_toml(text: str, source: str, error: type[InputError]) -> dict[str, Any]:
     try:
         return tomllib.loads(text.removeprefix("\ufeff"))
     except tomllib.TOMLDecodeError as exc:
-        raise error(f"{source}: not valid TOML: {exc}") from None
+        raise error(f"{source}: not valid TOML: {exc}", file=source) from None
     except RecursionError:
-        raise error(f"{source}: not valid TOML: nested too deeply") from None
+        raise error(f"{source}: not valid TOML: nested too deeply", file=source) from None
 
 
 Locator = Callable[[tuple[Any, ...]], str]
@@ -74,16 +78,36 @@ def validate(
     data: dict[str, Any],
     source: str,
     what: str,
-    error: type[ValueError],
+    error: type[InputError],
     locate: Locator = dotted,
 ) -> SchemaT:
     """``schema.model_validate(data)``, its failure turned into ``error`` naming file and fields."""
     try:
         return schema.model_validate(data)
     except RecursionError:
-        raise error(f"{source}: invalid {what}: nested too deeply") from None
+        raise error(f"{source}: invalid {what}: nested too deeply", file=source) from None
     except ValidationError as exc:
-        raise error(format_validation_error(exc, source, what, locate)) from None
+        first = exc.errors()[0]["loc"] if exc.errors() else ()
+        location = Location(file=source, field=field_path(data, tuple(first)) if first else None)
+        raise error(format_validation_error(exc, source, what, locate), location) from None
+
+
+def field_path(data: Any, location: tuple[Any, ...]) -> str:
+    """A validation error's location in the input as ``task.0.move.2.to_m``: pydantic's names of the
+    members of a tagged union (no key of the input) left out."""
+    parts: list[str] = []
+    node = data
+    for part in location:
+        if isinstance(node, dict) and isinstance(part, str) and part not in node and parts:
+            continue  # a union member's tag
+        parts.append(str(part))
+        if isinstance(node, dict):
+            node = node.get(part)
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
+        else:
+            node = None
+    return ".".join(parts)
 
 
 def item_locator(

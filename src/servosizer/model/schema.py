@@ -21,6 +21,7 @@ from pydantic import (
     model_validator,
 )
 
+from ..io.errors import InputError
 from ..io.toml_input import StrictModel, parse_toml, read_text, validate
 from .names import COORDINATES
 
@@ -32,7 +33,7 @@ Triple = Annotated[list[float], Field(min_length=3, max_length=3)]
 RUNTIME_SECTIONS = ("meta", "drives", "payload", "ranges", "singularity")
 
 
-class ModelError(ValueError):
+class ModelError(InputError):
     """A model file that cannot be used, with the field and the reason."""
 
 

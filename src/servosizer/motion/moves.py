@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model.names import Q_NAMES
 from ..runtime import Machine
 from .profiles import Profile, sample_times, synchronized_profile
@@ -88,10 +89,10 @@ class PointToPointMove:
 
     def __post_init__(self) -> None:
         if self.space not in ("actuator", "joint"):
-            raise ValueError(f"space must be 'actuator' or 'joint', got {self.space!r}")
+            raise InputError(f"space must be 'actuator' or 'joint', got {self.space!r}")
         for name in ("start", "end", "speed_limits", "acceleration_limits", "jerk_limits"):
             if getattr(self, name) is not None and len(getattr(self, name)) != 6:
-                raise ValueError(f"{name} must have 6 values")
+                raise InputError(f"{name} must have 6 values")
 
     @property
     def profile(self) -> Profile:

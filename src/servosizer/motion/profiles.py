@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..io.errors import InputError
+
 
 @dataclass(frozen=True)
 class Profile:
@@ -27,13 +29,13 @@ class Profile:
 
     def __post_init__(self) -> None:
         if self.jerk is not None and not (self.jerk > 0.0 and math.isfinite(self.jerk)):
-            raise ValueError(f"profile jerk must be finite and > 0, got {self.jerk}")
+            raise InputError(f"profile jerk must be finite and > 0, got {self.jerk}")
         if not self.distance >= 0.0 or not math.isfinite(self.distance):
-            raise ValueError(f"profile distance must be finite and >= 0, got {self.distance}")
+            raise InputError(f"profile distance must be finite and >= 0, got {self.distance}")
         if not self.acceleration > 0.0 or not math.isfinite(self.acceleration):
-            raise ValueError(f"profile acceleration must be > 0, got {self.acceleration}")
+            raise InputError(f"profile acceleration must be > 0, got {self.acceleration}")
         if self.speed is not None and not self.speed > 0.0:
-            raise ValueError(f"profile cruise speed must be > 0, got {self.speed}")
+            raise InputError(f"profile cruise speed must be > 0, got {self.speed}")
 
     @property
     def peak_speed(self) -> float:
@@ -149,7 +151,7 @@ class Profile:
 def sample_count(duration: float, rate_hz: float) -> int:
     """How many samples ``sample_times`` gives: ``duration`` at ``rate_hz``, both ends included."""
     if not rate_hz > 0:
-        raise ValueError(f"sample rate must be > 0 Hz, got {rate_hz}")
+        raise InputError(f"sample rate must be > 0 Hz, got {rate_hz}")
     return max(2, math.ceil(duration * rate_hz - 1e-9) + 1)
 
 

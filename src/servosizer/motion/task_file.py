@@ -23,6 +23,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, PrivateAttr, model_validator
 
+from ..io.errors import InputError
 from ..io.tables import TableError, read_columns
 from ..io.toml_input import StrictModel, item_locator, parse_toml, read_toml, validate
 from ..model.names import Q_NAMES
@@ -34,7 +35,7 @@ Positive6 = Annotated[list[Annotated[float, Field(gt=0.0)]], Field(min_length=6,
 DEG = math.pi / 180.0
 
 
-class TaskError(ValueError):
+class TaskError(InputError):
     """A task file that cannot be used, or a move that cannot be executed, naming where and when."""
 
 

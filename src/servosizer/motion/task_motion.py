@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model.names import Q_NAMES
 from ..runtime import Machine
 from ..runtime.checks import KinematicsError
@@ -72,7 +73,8 @@ class SampleBudget:
         if self.used + count > self.limit:
             raise TaskError(
                 f"{where}: {duration_s:.6g} s at {rate_hz:g} Hz is {count:,} samples, {self.used + count:,} in all: "
-                f"more than the limit of {self.limit:,} samples per task file (--max-samples raises it)"
+                f"more than the limit of {self.limit:,} samples per task file (max_samples raises it)",
+                field="max_samples",
             )
         self.used += count
 
@@ -120,10 +122,11 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
         label = f"move[{index}]" + (f" {move.name!r}" if move.name else "") + f" ({move.type})"
         payload = default_payload if move.payload_kg is None else move.payload_kg
         context = f"{where}, {label}"
+        where_move = {"entry": spec.name, "field": f"move.{index}"}
         try:
             planned, duration_s = _plan(machine, move, q)
-        except (KinematicsError, ValueError) as error:
-            raise TaskError(f"{context}, at t = {clock:.3f} s: {error}") from None
+        except InputError as error:
+            raise TaskError(f"{context}, at t = {clock:.3f} s: {error}", **where_move) from None
         budget.take(duration_s, spec.rate_hz, context)
         if planned is not None and not isinstance(planned, ActuatorMotion):
             warning = check_sampling(planned.profile, spec.rate_hz, context, _travel(planned))
@@ -134,9 +137,9 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
         except KinematicsError as error:
             local = planned.t if isinstance(planned, ActuatorMotion) else sample_times(duration_s, spec.rate_hz)
             time = clock + float(local[min(error.sample, local.size - 1)])
-            raise TaskError(f"{context}, at t = {time:.3f} s: {error}") from None
-        except ValueError as error:
-            raise TaskError(f"{context}: {error}") from None
+            raise TaskError(f"{context}, at t = {time:.3f} s: {error}", row=error.sample, **where_move) from None
+        except InputError as error:
+            raise TaskError(f"{context}: {error}", **where_move) from None
         for violation in machine.range_violations(motion.q):
             warnings.append(f"{label} leaves a range at t = {clock + motion.t[violation.sample]:.3f} s: {violation}")
         shifted = ActuatorMotion(motion.t + clock, motion.q, motion.qd, motion.qdd)

@@ -10,14 +10,15 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from ..io.errors import InputError, Location
 from ..model.names import COORDINATES
 
 
-class KinematicsError(ValueError):
+class KinematicsError(InputError):
     """A sample that cannot be evaluated; ``sample`` is its index, ``field`` the quantity."""
 
     def __init__(self, message: str, sample: int, field: str) -> None:
-        super().__init__(message)
+        super().__init__(message, Location(field=field, row=sample))
         self.sample = sample
         self.field = field
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..io.errors import InputError
 from .library import ALIGN, ModelLibrary, default_threads
 
 ENGINE_MODULE = "servosizer._simulation_lib"
@@ -265,7 +266,7 @@ def run_engine(
 
     ``model_inputs``: the parametric code's model blocks by name (``Machine.model_inputs``)."""
     if delay not in (0, 1):
-        raise ValueError(f"the control delay must be 0 or 1 sample, got {delay}")
+        raise InputError(f"the control delay must be 0 or 1 sample, got {delay}")
     n = cases.n
     threads = default_threads() if threads is None else max(1, threads)
     # Chunks of at most CHUNK_LANES simulations keep a chunk's state and work arrays in cache (a

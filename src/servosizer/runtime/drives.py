@@ -6,6 +6,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model import Model
 from ..model.names import DRIVE_PARAMETER_NAMES
 
@@ -39,7 +40,7 @@ class DriveParameters:
         """The inverse of :meth:`vector`."""
         v = np.asarray(vector, dtype=float)
         if v.shape != (len(DRIVE_PARAMETER_NAMES),):
-            raise ValueError(f"a drive vector has {len(DRIVE_PARAMETER_NAMES)} values, got shape {v.shape}")
+            raise InputError(f"a drive vector has {len(DRIVE_PARAMETER_NAMES)} values, got shape {v.shape}")
         return cls(
             payload_kg=float(v[0]),
             payload_inertia_per_kg_m2=tuple(v[1:4]),  # type: ignore[arg-type]
@@ -65,12 +66,12 @@ class DriveParameters:
         for name, values in fields.items():
             array = np.asarray(values, dtype=float)
             if not np.all(np.isfinite(array)) or np.any(array < 0):
-                raise ValueError(f"drive parameter {name} must be finite and >= 0, got {list(values)}")
+                raise InputError(f"drive parameter {name} must be finite and >= 0, got {list(values)}")
         if min(self.lead_m) <= 0:
-            raise ValueError(f"drive parameter lead_m must be > 0, got {list(self.lead_m)}")
+            raise InputError(f"drive parameter lead_m must be > 0, got {list(self.lead_m)}")
         reduction = np.asarray(self.wrist_reduction, dtype=float)
         if reduction.shape != (3, 3) or not np.all(np.isfinite(reduction)) or abs(np.linalg.det(reduction)) < 1e-15:
-            raise ValueError("drive parameter wrist_reduction must be a finite, invertible 3x3 matrix")
+            raise InputError("drive parameter wrist_reduction must be a finite, invertible 3x3 matrix")
 
     def vector(self) -> np.ndarray:
         """The generated code's "drive" block, in :data:`DRIVE_PARAMETER_NAMES` order."""
@@ -84,7 +85,7 @@ class DriveParameters:
         ]
         out = np.asarray(values, dtype=float)
         if out.shape != (len(DRIVE_PARAMETER_NAMES),):
-            raise ValueError(f"drive parameters have {out.size} values, expected {len(DRIVE_PARAMETER_NAMES)}")
+            raise InputError(f"drive parameters have {out.size} values, expected {len(DRIVE_PARAMETER_NAMES)}")
         return out
 
     @property

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model.names import MOTOR_NAMES, rate_names
 from . import checks
 from .drives import DriveParameters
@@ -33,7 +34,7 @@ COORDINATES = ("motor_torque", "actuator", "motor")
 
 def _affine_in_acceleration(options: DynamicsOptions) -> DynamicsOptions:
     if options.friction.depends_on_acceleration:
-        raise ValueError(
+        raise InputError(
             "forward dynamics needs friction that does not depend on the acceleration: Friction.off() or "
             "Friction.smooth(scale); the paper's sign rule takes the sign of the acceleration at rest"
         )
@@ -87,7 +88,7 @@ class ForwardDynamics:
         compiled Jacobian kernel) or "orin_walker" (columns from the compiled inverse dynamics).
         """
         if coordinates not in COORDINATES:
-            raise ValueError(f"coordinates must be one of {COORDINATES}, got {coordinates!r}")
+            raise InputError(f"coordinates must be one of {COORDINATES}, got {coordinates!r}")
         options = (options or DynamicsOptions()).with_(friction=Friction.off())
         drive = options.drive or DriveParameters.from_model(self.model)
         q = np.atleast_2d(np.asarray(q, dtype=float))
@@ -96,7 +97,7 @@ class ForwardDynamics:
         elif method == "orin_walker":
             a = self.torque_inertia_orin_walker(q, options, check=check)
         else:
-            raise ValueError(f"method must be 'jacobian' or 'orin_walker', got {method!r}")
+            raise InputError(f"method must be 'jacobian' or 'orin_walker', got {method!r}")
         g = drive.actuator_from_motor()
         if coordinates == "motor_torque":
             return a
@@ -133,7 +134,7 @@ class ForwardDynamics:
         torque_nm = np.atleast_2d(np.asarray(torque_nm, dtype=float))
         for name, array in (("q", q), ("qd", qd), ("torque_nm", torque_nm)):
             if array.ndim != 2 or array.shape[1] != 6 or array.shape[0] != q.shape[0]:
-                raise ValueError(f"{name} must have shape ({q.shape[0]}, 6), got {array.shape}")
+                raise InputError(f"{name} must have shape ({q.shape[0]}, 6), got {array.shape}")
         if check:
             checks.check_finite("qd", qd, rate_names("qd"))
             checks.check_finite("torque", torque_nm, MOTOR_NAMES)

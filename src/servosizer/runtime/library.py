@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model import Model
 
 LIBRARY_NAME = "libservosizer_model.so"
@@ -35,7 +36,7 @@ _c_long_p = ctypes.POINTER(ctypes.c_long)
 _c_double_p = ctypes.POINTER(ctypes.c_double)
 
 
-class StaleCodeError(RuntimeError):
+class StaleCodeError(InputError, RuntimeError):
     """The compiled code was generated from another model (or is missing)."""
 
 
@@ -109,7 +110,7 @@ class CompiledFunction:
             if a.ndim == 1:
                 a = a[None, :]
             if a.ndim != 2 or a.shape[1] != len(elements):
-                raise ValueError(
+                raise InputError(
                     f"{info.name}: input '{block}' must have shape (N, {len(elements)}), got {np.shape(x)}"
                 )
             if a.strides[0] % 8 or a.strides[1] % 8:
@@ -117,12 +118,12 @@ class CompiledFunction:
             arrays.append(a)
         n = arrays[0].shape[0]
         if any(a.shape[0] != n for a in arrays):
-            raise ValueError(f"{info.name}: inputs have different numbers of samples {[a.shape[0] for a in arrays]}")
+            raise InputError(f"{info.name}: inputs have different numbers of samples {[a.shape[0] for a in arrays]}")
         shape = (n, len(info.outputs))
         if out is None:
             out = np.empty(shape[::-1], dtype=np.float64).T
         elif out.shape != shape or out.dtype != np.float64 or not out.flags.writeable or out.strides[0] % 8:
-            raise ValueError(f"{info.name}: out must be a writable float64 array of shape {shape}")
+            raise InputError(f"{info.name}: out must be a writable float64 array of shape {shape}")
         if n:
             self._run(arrays, out, n, threads, scalar)
         return out[0] if single else out
@@ -200,7 +201,8 @@ class ModelLibrary:
             if self.parametric:
                 raise StaleCodeError(
                     f"the parametric code has no function '{name}' (it has {', '.join(sorted(self.functions))}): "
-                    "run without --parametric, on the model's own generated code"
+                    "evaluate it on the model's own generated code (parametric=False)",
+                    field="parametric",
                 ) from None
             raise StaleCodeError(
                 f"{self.path}: the compiled code has no function '{name}'; regenerate it with "

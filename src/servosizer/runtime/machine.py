@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model import Model, load_model
 from ..model.names import (
     DRIVE_PARAMETER_NAMES,
@@ -54,7 +55,7 @@ def _jacobian_kernels(blocks: tuple[str, ...]) -> list[tuple[str, tuple[str, ...
     """The cheapest compiled kernels that hold the Jacobian ``blocks``, with the blocks each holds."""
     unknown = set(blocks) - set(JACOBIAN_BLOCKS)
     if unknown:
-        raise ValueError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
+        raise InputError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
     if "q" in blocks:
         return [("motor_torques_jacobian", JACOBIAN_BLOCKS)]
     return [
@@ -84,7 +85,7 @@ def _as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
     if a.ndim == 1:
         a = a[None, :]
     if a.ndim != 2 or a.shape[1] != width:
-        raise ValueError(f"{name} must have shape (N, {width}), got {np.shape(x)}")
+        raise InputError(f"{name} must have shape (N, {width}), got {np.shape(x)}")
     return a
 
 
@@ -318,7 +319,7 @@ class Machine(ForwardDynamics):
         acceleration in the rotor term, no rod inertia in the screw force).
         """
         if form not in DYNAMICS_FUNCTIONS:
-            raise ValueError(f"form must be one of {sorted(DYNAMICS_FUNCTIONS)}, got {form!r}")
+            raise InputError(f"form must be one of {sorted(DYNAMICS_FUNCTIONS)}, got {form!r}")
         return self._dynamics(DYNAMICS_FUNCTIONS[form], q, qd, qdd, options, check, check_ranges, threads)
 
     def motor_torques(
@@ -373,9 +374,10 @@ class Machine(ForwardDynamics):
         """Motor torques (N, 6) and their Jacobian with respect to the points, "points" (N, 6, 24) in
         :data:`~servosizer.model.parameters.POINT_PARAMETER_NAMES` order (N m per m): parametric code only."""
         if not self.parametric:
-            raise ValueError(
+            raise InputError(
                 "the motor torques' Jacobian with respect to the points needs the parametric code "
-                "(Machine.load(..., parametric=True), or --parametric)"
+                "(Machine.load(..., parametric=True))",
+                field="parametric",
             )
         array = self._dynamics("motor_torques_jacobian_points", q, qd, qdd, options, check, check_ranges, threads).array
         return {"torque": array[:, :6], "points": array[:, 6:].reshape(-1, 6, len(POINT_PARAMETER_NAMES))}
@@ -395,7 +397,7 @@ class Machine(ForwardDynamics):
         kinematics, "d_torque", "d_q", "d_qd" (N, 6, 24), "d_diagnostics" (N, 3, 24) (parametric code only).
         The samples are not checked: the caller has checked the motion (e.g. sized it)."""
         if not self.parametric:
-            raise ValueError("the task's point Jacobian needs the parametric code (Machine.load(..., parametric=True))")
+            raise InputError("the task's point Jacobian needs the parametric code (Machine.load(..., parametric=True))")
         pose = _as_samples(pose, 12, "pose")
         twist = _as_samples(twist, 6, "twist")
         twist_rate = _as_samples(twist_rate, 6, "twist_rate")
@@ -421,7 +423,7 @@ class Machine(ForwardDynamics):
     def for_model(self, model: Model) -> Machine:
         """The same parametric code evaluating another model of the architecture (no compile)."""
         if not self.parametric:
-            raise ValueError("only the parametric code evaluates another model; a baked library is one model's")
+            raise InputError("only the parametric code evaluates another model; a baked library is one model's")
         return Machine(model, self.library)
 
     def with_points(self, points: np.ndarray) -> Machine:
@@ -429,7 +431,7 @@ class Machine(ForwardDynamics):
         model's other numbers kept: for derivatives and designs, which move the points off any one model
         file (``self.model`` still describes the model the points came from)."""
         if not self.parametric:
-            raise ValueError("only the parametric code takes the points as inputs")
+            raise InputError("only the parametric code takes the points as inputs")
         moved = Machine(self.model, self.library)
         moved.model_inputs = {**self.model_inputs, "points": np.asarray(points, dtype=float)}
         return moved
@@ -450,7 +452,7 @@ class Machine(ForwardDynamics):
         not checked: the caller has checked them. Each result is a view into the batch's output.
         """
         if function_name not in DYNAMICS_KERNELS:
-            raise ValueError(f"dynamics_per_drive runs one of {DYNAMICS_KERNELS}, not {function_name!r}")
+            raise InputError(f"dynamics_per_drive runs one of {DYNAMICS_KERNELS}, not {function_name!r}")
         q, qd, qdd = self._checked_state(q, qd, qdd, False, None, False)
         n = q.shape[0]
         distinct: dict[DriveParameters, int] = {}

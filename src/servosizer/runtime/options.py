@@ -17,6 +17,7 @@ from typing import Literal
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model import Model
 from .checks import InvalidInputError
 from .drives import DriveParameters
@@ -36,12 +37,12 @@ class Friction:
 
     def __post_init__(self) -> None:
         if self.mode not in ("off", "sign", "smooth"):
-            raise ValueError(f"friction mode must be 'off', 'sign' or 'smooth', got {self.mode!r}")
+            raise InputError(f"friction mode must be 'off', 'sign' or 'smooth', got {self.mode!r}")
         if self.mode == "smooth":
             if not (self.speed_scale_rad_s > 0 and math.isfinite(self.speed_scale_rad_s)):
-                raise ValueError(f"the smooth friction's speed scale must be > 0 rad/s, got {self.speed_scale_rad_s}")
+                raise InputError(f"the smooth friction's speed scale must be > 0 rad/s, got {self.speed_scale_rad_s}")
         elif self.speed_scale_rad_s != 0.0:
-            raise ValueError(f"a speed scale belongs to the smooth friction rule, not to {self.mode!r}")
+            raise InputError(f"a speed scale belongs to the smooth friction rule, not to {self.mode!r}")
 
     @classmethod
     def off(cls) -> Friction:
@@ -59,7 +60,10 @@ class Friction:
     def from_speed_scale(cls, speed_scale_rad_s: float, zero_means: FrictionMode) -> Friction:
         """A command line's ``--friction-speed-scale W``: smooth(W) for W > 0, else ``zero_means``."""
         if not (speed_scale_rad_s >= 0 and math.isfinite(speed_scale_rad_s)):
-            raise ValueError(f"--friction-speed-scale must be >= 0 rad/s, got {speed_scale_rad_s}")
+            raise InputError(
+                f"the friction speed scale must be >= 0 rad/s, got {speed_scale_rad_s}",
+                field="friction_speed_scale_rad_s",
+            )
         return cls.smooth(speed_scale_rad_s) if speed_scale_rad_s > 0 else cls(zero_means)
 
     @property

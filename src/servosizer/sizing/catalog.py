@@ -13,6 +13,7 @@ from pathlib import Path
 
 from pydantic import Field, model_validator
 
+from ..io.errors import InputError
 from ..io.toml_input import StrictModel, item_locator, parse_toml, read_toml, validate
 from .parts import Amplifier, Gearhead, Motor, Resistor, Screw
 
@@ -21,7 +22,7 @@ DEFAULT_CATALOG = "catalog.toml"
 EXAMPLE_CATALOG = "motors-representative.toml"
 
 
-class CatalogError(ValueError):
+class CatalogError(InputError):
     """A catalog file that cannot be used, naming the file, the entry and the field."""
 
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model.names import MOTOR_NAMES
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, Friction, Machine
@@ -47,7 +48,7 @@ LOSS_MODELS = {
 }
 
 
-class SizingError(ValueError):
+class SizingError(InputError):
     """A selection that cannot be completed (e.g. it does not settle)."""
 
 
@@ -62,9 +63,9 @@ class SizingOptions:
 
     def __post_init__(self) -> None:
         if not self.inertia_ratio_max > 0:
-            raise ValueError(f"inertia_ratio_max must be > 0, got {self.inertia_ratio_max}")
+            raise InputError(f"inertia_ratio_max must be > 0, got {self.inertia_ratio_max}")
         if self.losses not in ("preload", "efficiency"):
-            raise ValueError(f"losses must be 'preload' or 'efficiency', got {self.losses!r}")
+            raise InputError(f"losses must be 'preload' or 'efficiency', got {self.losses!r}")
 
 
 @dataclass(frozen=True)
@@ -536,14 +537,14 @@ def study_motors(
     if names is None:
         sizing = select_motors(machine, tasks, catalog)
         if not sizing.complete:
-            raise SizingError("no catalog drive train passes on some axis; name the motors with --motors")
+            raise SizingError("no catalog drive train passes on some axis; name the six motors", field="motors")
         motors = [s.chosen.motor for s in sizing.selections]  # type: ignore[union-attr]
         return motors, sizing.drive, f"chosen by the sizing of these tasks against {catalog.source}"
     if len(names) != 6:
-        raise SizingError(f"--motors takes six names M1,...,M6, got {len(names)}: {','.join(names)!r}")
+        raise SizingError(f"six names M1,...,M6, got {len(names)}: {','.join(names)!r}", field="motors")
     try:
         chosen = [catalog[name] for name in names]
     except KeyError as error:
-        raise SizingError(f"--motors: {error.args[0]}") from None
+        raise SizingError(str(error.args[0]), field="motors") from None
     trains = [Drivetrain(m, model_transmission(machine.model, k)) for k, m in enumerate(chosen)]
     return chosen, apply_drivetrains(base, trains), f"given on the command line, from {catalog.source}"

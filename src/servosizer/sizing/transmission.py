@@ -11,13 +11,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model import Model
 from ..runtime import DriveParameters
 from .catalog import Catalog
 from .parts import Gearhead, Screw
 
 
-class TransmissionError(ValueError):
+class TransmissionError(InputError):
     """A model that lacks a field a catalog part needs, naming the field."""
 
 

@@ -85,7 +85,9 @@ def workspace_map(
     drive: DriveParameters | None = None,
 ) -> WorkspaceMap:
     primitive = primitive or Primitive()
-    check_sampling(primitive.moves(np.zeros(3))[0].profile, primitive.rate_hz, "the map's moves (lower --acceleration)")
+    check_sampling(
+        primitive.moves(np.zeros(3))[0].profile, primitive.rate_hz, "the map's moves (lower the acceleration)"
+    )
     x_m, y_m = np.asarray(x_m, dtype=float), np.asarray(y_m, dtype=float)
     peak = np.full((y_m.size, x_m.size, 6), np.nan)
     rms_grid = np.full_like(peak, np.nan)

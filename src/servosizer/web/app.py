@@ -28,6 +28,7 @@ from servosizer.report.plot_data import motion_frames, plot_data
 from servosizer.report.summary import samples_csv
 from servosizer.sizing.selection import Pin, SizingOptions
 
+from ..io.errors import InputError
 from . import service
 
 #: The largest request body accepted (a task file, a model and a catalog as JSON fit many times).
@@ -46,7 +47,7 @@ COMPUTATIONS = {
 }
 
 
-class RequestError(ValueError):
+class RequestError(InputError):
     """A request that cannot be used: not JSON, too large, or an unknown member."""
 
 
@@ -115,8 +116,9 @@ async def _body(request: Request) -> Any:
         raise RequestError(f"the request body is not JSON: {error}") from None
 
 
-def _error(error: BaseException, status: int = 422) -> JSONResponse:
-    return JSONResponse({"error": str(error)}, status_code=status)
+def _error(error: InputError, status: int = 422) -> JSONResponse:
+    """``{"error": message, "location": {file, entry, field, row}}``: the page places the message by its location."""
+    return JSONResponse(error.record(), status_code=status)
 
 
 def create_app(defaults: service.Documents) -> FastAPI:
@@ -187,8 +189,10 @@ def create_app(defaults: service.Documents) -> FastAPI:
             return _error(RequestError(f"the upload exceeds {MAX_BODY_BYTES} bytes"), 400)
         try:
             return JSONResponse(parse_toml(raw.decode("utf-8-sig"), "upload", TaskError))
-        except (TaskError, UnicodeDecodeError) as error:
+        except TaskError as error:
             return _error(error, 400)
+        except UnicodeDecodeError as error:
+            return _error(RequestError(f"the upload is not UTF-8 text: {error}", field="upload"), 400)
 
     return app
 

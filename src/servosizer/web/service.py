@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from servosizer.io.errors import InputError
 from servosizer.io.toml_input import parse_toml, read_toml
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.model.schema import ModelError, parse_model
@@ -18,14 +19,13 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.report.plot_data import motion_frames
 from servosizer.report.summary import Sources, summary_dict
 from servosizer.runtime import Machine
-from servosizer.runtime.library import ModelLibrary, StaleCodeError, load_library
+from servosizer.runtime.library import ModelLibrary, load_library
 from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
 from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_motors
 from servosizer.sizing.transmission import transmission_options
 
-#: What a bad request raises (every input error of the library is a ValueError, but stale code and
-#: a TOML nested beyond reason): answered 422 with the message, which names the field.
-INPUT_ERRORS = (ValueError, StaleCodeError, RecursionError)
+#: What a bad request raises: answered 422 with the message and its location.
+INPUT_ERRORS = (InputError,)
 #: The most samples one request may ask for (the CLI's default is larger: a page must stay quick).
 MAX_REQUEST_SAMPLES = 200_000
 

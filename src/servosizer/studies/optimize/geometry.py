@@ -36,6 +36,7 @@ from servosizer.runtime.library import load_parametric_library
 from servosizer.sizing.catalog import Catalog, Motor
 from servosizer.sizing.selection import Sizing, select_motors
 
+from ...io.errors import InputError
 from .nlp import KernelFunction, solve_nlp
 from .utilisation import motor_terms, soft_max
 
@@ -74,8 +75,8 @@ OBJECTIVE = "summed RMS utilisation of the given motors (RMS over S1 at the mean
 REACH_MARGIN = 1e-4
 
 
-class GeometryError(ValueError):
-    """A geometry study that cannot be set up (a bad --free or --bounds)."""
+class GeometryError(InputError):
+    """A geometry study that cannot be set up (bad free points or bounds)."""
 
 
 @dataclass(frozen=True)
@@ -107,7 +108,9 @@ def free_directions(free: list[str]) -> tuple[list[str], np.ndarray]:
     """The free coordinates' labels and their directions in the 24 point coordinates (24, n)."""
     unknown = [name for name in free if name not in FREE_COORDINATES]
     if unknown:
-        raise GeometryError(f"--free: no point {', '.join(unknown)}; the points are {', '.join(FREE_COORDINATES)}")
+        raise GeometryError(
+            f"no point {', '.join(unknown)}; the points are {', '.join(FREE_COORDINATES)}", field="free"
+        )
     labels, columns = [], []
     for name in dict.fromkeys(free):
         for label, shares in FREE_COORDINATES[name]:

@@ -25,6 +25,7 @@ import numpy as np
 
 from servosizer.runtime import DynamicsOptions
 
+from ...io.errors import InputError
 from .nlp import KernelFunction, solve_nlp
 from .path_torques import NLP_FRICTION, POINT_WEIGHTS
 from .timing import OptimizationError, TimingProblem, TimingResult
@@ -151,7 +152,7 @@ def jerk_limited_time_optimal(
 ) -> JerkLimitedResult:
     """The fastest motion along the path with |d s̈/dt| <= ``max_jerk_m_s3`` and a continuous s̈."""
     if not (max_jerk_m_s3 > 0 and math.isfinite(max_jerk_m_s3)):
-        raise ValueError(f"max_jerk must be a positive number of m/s³, got {max_jerk_m_s3}")
+        raise InputError(f"max_jerk must be a positive number of m/s³, got {max_jerk_m_s3}")
     n = problem.intervals
     states = _state_function(problem, max_jerk_m_s3)
     x = ca.MX.sym("x", 2 + 2 * (n - 1))

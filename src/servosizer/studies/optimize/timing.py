@@ -27,6 +27,7 @@ from servosizer.motion.path import LinearPath
 from servosizer.runtime import DriveParameters, Machine
 from servosizer.sizing.catalog import Motor
 
+from ...io.errors import InputError
 from .nlp import casadi_curve, solve_nlp
 from .path_torques import POINT_WEIGHTS, PathTorques
 
@@ -49,9 +50,9 @@ class TimingProblem:
 
     def __post_init__(self) -> None:
         if not 0.0 < self.margin <= 1.0:
-            raise ValueError(f"margin must be in (0, 1], got {self.margin}")
+            raise InputError(f"margin must be in (0, 1], got {self.margin}")
         if self.intervals < 10:
-            raise ValueError(f"at least 10 intervals, got {self.intervals}")
+            raise InputError(f"at least 10 intervals, got {self.intervals}")
         self.ds = self.path.length_m / self.intervals
         self.s_nodes = np.linspace(0.0, self.path.length_m, self.intervals + 1)
         weights = np.array(POINT_WEIGHTS)
@@ -209,7 +210,7 @@ def fastest_profile(
     known, else it is found first) and the best is kept.
     """
     if kind not in ("trapezoidal", "triangular"):
-        raise ValueError(f"kind must be 'trapezoidal' or 'triangular', got {kind!r}")
+        raise InputError(f"kind must be 'trapezoidal' or 'triangular', got {kind!r}")
     upper = problem.speed_bound_b()
     length = problem.path.length_m
     if kind == "triangular":

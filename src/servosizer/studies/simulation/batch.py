@@ -25,13 +25,14 @@ from servosizer.runtime import Machine
 from servosizer.runtime.closed_loop import CONTROLLER_CODES
 from servosizer.sizing.catalog import Motor
 
+from ...io.errors import InputError
 from .common import ControlSettings
 from .compiled import Case, Nominal, run_cases
 
 CASE_COLUMNS = ("controller", "bandwidth_hz", "damping", "payload_kg", "friction_speed_scale_rad_s", "motors")
 
 
-class CasesError(ValueError):
+class CasesError(InputError):
     """A cases file that cannot be read, naming the line and the column."""
 
 

@@ -12,6 +12,8 @@ from scipy.interpolate import BPoly
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import Machine
 
+from ...io.errors import InputError
+
 
 class SimulationError(RuntimeError):
     """An integration that cannot go on (the state leaves the workspace, the solver gives up)."""
@@ -29,13 +31,13 @@ class ControlSettings:
 
     def __post_init__(self) -> None:
         if not (self.sample_rate_hz > 0 and math.isfinite(self.sample_rate_hz)):
-            raise ValueError(f"the control sample rate must be > 0 Hz, got {self.sample_rate_hz}")
+            raise InputError(f"the control sample rate must be > 0 Hz, got {self.sample_rate_hz}")
         if self.delay_samples not in (0, 1):
-            raise ValueError(f"the control delay must be 0 or 1 sample, got {self.delay_samples}")
+            raise InputError(f"the control delay must be 0 or 1 sample, got {self.delay_samples}")
         if self.current_loop_hz is not None and not (self.current_loop_hz > 0 and math.isfinite(self.current_loop_hz)):
-            raise ValueError(f"the current loop's bandwidth must be > 0 Hz, got {self.current_loop_hz}")
+            raise InputError(f"the current loop's bandwidth must be > 0 Hz, got {self.current_loop_hz}")
         if not self.discrete and (self.current_loop_hz is not None or self.delay_samples != 1):
-            raise ValueError("the current-loop lag and the delay belong to the discrete control")
+            raise InputError("the current-loop lag and the delay belong to the discrete control")
 
     @property
     def period_s(self) -> float:

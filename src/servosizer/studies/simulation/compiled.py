@@ -22,6 +22,7 @@ from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machi
 from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, EngineResult, Grid, run_engine
 from servosizer.sizing.catalog import Motor
 
+from ...io.errors import InputError
 from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
 from .controllers import Controller, Gains, PlantModel, make_controller
 
@@ -152,16 +153,16 @@ def _lanes(
                 drives[names] = (nominal.drive, nominal.motors)
             else:
                 if catalog is None:
-                    raise ValueError(f"case {index}: motors need a catalog")
+                    raise InputError(f"case {index}: motors need a catalog")
                 try:
                     motors = [catalog[name] for name in names]
                 except KeyError as error:
-                    raise ValueError(f"case {index}: motors: {error.args[0]}") from None
+                    raise InputError(f"case {index}: motors: {error.args[0]}") from None
                 drives[names] = (_rotor_swap(nominal.drive, nominal.motors, motors), motors)
         drive, motors = drives[names]
         kind = case.controller or nominal.controller
         if kind not in CONTROLLER_CODES:
-            raise ValueError(f"case {index}: controller must be one of {sorted(CONTROLLER_CODES)}, got {kind!r}")
+            raise InputError(f"case {index}: controller must be one of {sorted(CONTROLLER_CODES)}, got {kind!r}")
         gains = Gains(
             nominal.gains.bandwidth_hz if case.bandwidth_hz is None else case.bandwidth_hz,
             nominal.gains.damping if case.damping is None else case.damping,
@@ -182,7 +183,7 @@ def _lanes(
         else:
             plant_friction = Friction.from_speed_scale(case.friction_speed_scale_rad_s, zero_means="off")
         if case.payload_kg is not None and not (case.payload_kg >= 0 and math.isfinite(case.payload_kg)):
-            raise ValueError(f"case {index}: payload_kg must be finite and >= 0, got {case.payload_kg}")
+            raise InputError(f"case {index}: payload_kg must be finite and >= 0, got {case.payload_kg}")
         rate_key = (names, plant_friction)
         if rate_key not in rates:
             rates[rate_key] = friction_rate_per_s(machine, drive, plant_friction, q0)
@@ -270,7 +271,7 @@ def run_cases(
 ) -> BatchRun:
     """Every case over ``task`` on the compiled engine; cases that need the same substeps run in lockstep."""
     if not cases:
-        raise ValueError("a batch needs at least one case")
+        raise InputError("a batch needs at least one case")
     reference = Reference.from_task(task)
     lanes = _lanes(machine, reference, nominal, cases, catalog, control)
     ticks = tick_times(reference.t[0], reference.t[-1], control.period_s)

@@ -15,6 +15,8 @@ import numpy as np
 
 from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machine
 
+from ...io.errors import InputError
+
 CONTROLLERS = ("pd", "pd-ff", "computed-torque")
 
 
@@ -25,9 +27,9 @@ class Gains:
 
     def __post_init__(self) -> None:
         if not self.bandwidth_hz > 0 or not math.isfinite(self.bandwidth_hz):
-            raise ValueError(f"controller bandwidth must be > 0 Hz, got {self.bandwidth_hz}")
+            raise InputError(f"controller bandwidth must be > 0 Hz, got {self.bandwidth_hz}")
         if not self.damping > 0:
-            raise ValueError(f"controller damping ratio must be > 0, got {self.damping}")
+            raise InputError(f"controller damping ratio must be > 0, got {self.damping}")
 
     @property
     def omega_rad_s(self) -> float:
@@ -137,5 +139,5 @@ class ComputedTorque(Controller):
 def make_controller(name: str, model: PlantModel, gains: Gains, q_start: np.ndarray, payload_kg: float) -> Controller:
     classes = {"pd": PD, "pd-ff": PDFeedForward, "computed-torque": ComputedTorque}
     if name not in classes:
-        raise ValueError(f"controller must be one of {CONTROLLERS}, got {name!r}")
+        raise InputError(f"controller must be one of {CONTROLLERS}, got {name!r}")
     return classes[name](model, gains, q_start, payload_kg)

@@ -21,6 +21,7 @@ from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import DriveParameters, Friction, Machine
 from servosizer.sizing.catalog import Motor
 
+from ...io.errors import InputError
 from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
 from .compiled import simulate_compiled, tick_times
 from .controllers import Controller, Gains, PlantModel, make_controller
@@ -38,10 +39,10 @@ class IntegratorSettings:
 
     def __post_init__(self) -> None:
         if self.method not in ("Radau", "BDF", "LSODA", "RK45", "DOP853"):
-            raise ValueError(f"integrator method must be one of Radau, BDF, LSODA, RK45, DOP853, got {self.method!r}")
+            raise InputError(f"integrator method must be one of Radau, BDF, LSODA, RK45, DOP853, got {self.method!r}")
         for name in ("rtol", "atol_m", "atol_rate", "max_step_s"):
             if not getattr(self, name) > 0:
-                raise ValueError(f"integrator {name} must be > 0, got {getattr(self, name)}")
+                raise InputError(f"integrator {name} must be > 0, got {getattr(self, name)}")
 
 
 class _Plant:
@@ -179,7 +180,7 @@ def simulate(
     """
     friction = friction or Friction.smooth()
     if len(motors) != 6:
-        raise ValueError(f"a simulation needs 6 motors, got {len(motors)}")
+        raise InputError(f"a simulation needs 6 motors, got {len(motors)}")
     gains = gains or Gains()
     control = control or ControlSettings()
     drive = drive or DriveParameters.from_model(machine.model)
@@ -196,7 +197,7 @@ def simulate(
             substeps=substeps,
         )
     if engine != "scipy":
-        raise ValueError(f"engine must be 'compiled' or 'scipy', got {engine!r}")
+        raise InputError(f"engine must be 'compiled' or 'scipy', got {engine!r}")
     integrator = integrator or IntegratorSettings()
     reference = Reference.from_task(task)
     q0, qd0, _ = reference(reference.t[0])

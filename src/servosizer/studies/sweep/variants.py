@@ -44,11 +44,13 @@ from pydantic import Field
 
 from servosizer.io.toml_input import StrictModel, item_locator, read_text, read_toml, validate
 
+from ...io.errors import InputError
+
 #: The most variants a sweep may have unless told otherwise (each is a sizing; a few seconds each).
 MAX_VARIANTS = 10_000
 
 
-class SweepError(ValueError):
+class SweepError(InputError):
     """A sweep file that cannot be used, naming the file and the parameter."""
 
 
@@ -145,7 +147,8 @@ class Sweep:
             sizes = " x ".join(str(len(p.values)) for p in self.spec.parameter)
             raise SweepError(
                 f"{self.source}: {self.count:,} variants ({sizes}) exceed the limit of {max_variants:,}; "
-                "split the sweep, or raise the limit with --max-variants"
+                "split the sweep, or raise the limit (max_variants)",
+                field="max_variants",
             )
         base = self.base_model()
         inputs = self.input_texts()

@@ -95,34 +95,25 @@ function clearErrors() {
   document.getElementById("request-error").textContent = "";
 }
 
-function showError(message) {
-  const names = state.task.task.map((t) => t.name);
-  let placed = false;
-  for (const line of message.split("\n")) {
-    // validation: "task[0] ('trapezoidal').move[2] ('back').acceleration_m_s2: Input should be ..."
-    let match = line.match(/task\[(\d+)\][^.]*(?:\.move\[(\d+)\][^.]*)?\.(\w+):/);
-    if (match) {
-      const path = match[2] !== undefined ? `task.${match[1]}.move.${match[2]}.${match[3]}` : `task.${match[1]}.${match[3]}`;
-      const target = document.getElementById(`error-${path}`);
-      if (target) {
-        target.textContent = line.trim();
-        placed = true;
-        continue;
-      }
-    }
-    // motion: "task 'trapezoidal', move[0] 'out' (linear), at t = 1.178 s: ... unreachable ..."
-    match = line.match(/task '([^']+)', move\[(\d+)\]/);
-    if (match && names.includes(match[1])) {
-      const i = names.indexOf(match[1]);
-      const target = document.getElementById(`error-task.${i}.move.${match[2]}.to_m`) ||
-        document.getElementById(`error-move-${i}-${match[2]}`);
-      if (target) {
-        target.textContent = line.trim();
-        placed = true;
-      }
-    }
+// The server names where bad input is ({error, location: {file, entry, field, row}}): a field of the
+// task file ("task.0.move.2.acceleration_m_s2"), or a task (entry) and its move ("move.2").
+function errorTarget(location) {
+  const field = location.field || "";
+  const direct = document.getElementById(`error-${field}`);
+  if (direct) return direct;
+  const i = state.task.task.findIndex((t) => t.name === location.entry);
+  const move = field.match(/^move\.(\d+)/);
+  if (i >= 0 && move) {
+    return document.getElementById(`error-task.${i}.move.${move[1]}.to_m`) || document.getElementById(`error-move-${i}-${move[1]}`);
   }
-  if (!placed) document.getElementById("request-error").textContent = message;
+  return null;
+}
+
+function showError(answer) {
+  const message = answer.error || String(answer);
+  const target = errorTarget(answer.location || {});
+  if (target) target.textContent = message;
+  else document.getElementById("request-error").textContent = message;
 }
 
 // -- pinned parts --------------------------------------------------------------------------------
@@ -204,7 +195,7 @@ async function post(body, endpoint = "api/diagrams") {
 
 function refused(answer) {
   clearErrors();
-  showError(answer.data.error || String(answer.status));
+  showError(answer.data.error ? answer.data : { error: String(answer.status) });
   setStatus("invalid input: see the message next to the field", "error");
   document.body.dataset.state = "error";
 }
@@ -328,7 +319,7 @@ async function download(kind) {
   if (kind === "catalog") return save("catalog.json", JSON.stringify(state.defaults.catalog, null, 1), "application/json");
   const answer = await fetch(`api/${kind === "samples" ? "samples" : "report"}`, { method: "POST", headers: { "Content-Type": "application/json" },
     body: JSON.stringify({ task: state.task, options: options(), pinned: pins() }) });
-  if (!answer.ok) { showError((await answer.json()).error); return; }
+  if (!answer.ok) { showError(await answer.json()); return; }
   const blob = await answer.blob();
   const link = element("a", { href: URL.createObjectURL(blob), download: kind === "samples" ? "samples.csv" : "servosizer-report.zip" });
   document.body.append(link);
