@@ -13,19 +13,17 @@ from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DynamicsOptions
 from servosizer.sizing.catalog import load_catalog, parse_catalog
-from servosizer.sizing.drivetrain_checks import (
-    amplifier_current_check,
-    braking_check,
+from servosizer.sizing.electrical_checks import amplifier_current_check, braking_check, regeneration_events_j
+from servosizer.sizing.envelope import RPM
+from servosizer.sizing.parts import Amplifier, Gearhead, Motor, Resistor, Screw
+from servosizer.sizing.parts.gearhead import gearhead_checks
+from servosizer.sizing.parts.screw import (
     buckling_load_n,
     critical_speed_rpm,
     cubic_mean_load_n,
-    gearhead_checks,
     rated_life_h,
-    regeneration_events_j,
     screw_checks,
 )
-from servosizer.sizing.envelope import RPM
-from servosizer.sizing.parts import Amplifier, Gearhead, Motor, Resistor, Screw
 from servosizer.sizing.response import through_torque_nm
 from servosizer.sizing.selection import SizingOptions, exhaustive_selection, select_motors
 

@@ -16,7 +16,7 @@ from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DynamicsOptions, Machine
 from servosizer.sizing.catalog import load_catalog
-from servosizer.sizing.motor_checks import rms, time_average
+from servosizer.sizing.check_result import rms, time_average
 from servosizer.sizing.selection import study_motors
 from servosizer.studies.optimize.geometry import (
     CONSTRAINTS,

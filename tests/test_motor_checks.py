@@ -9,15 +9,9 @@ import numpy as np
 import pytest
 
 from servosizer.sizing.catalog import CatalogError, load_catalog, parse_catalog
+from servosizer.sizing.check_result import AxisDemand, rms
 from servosizer.sizing.envelope import RPM
-from servosizer.sizing.motor_checks import (
-    AxisDemand,
-    check_motor,
-    regenerated_energy_j,
-    regeneration_check,
-    rms,
-    thermal_rise,
-)
+from servosizer.sizing.motor_checks import check_motor, regenerated_energy_j, regeneration_check, thermal_rise
 
 from .conftest import ROOT
 
@@ -30,7 +24,7 @@ def catalog():
 
 @pytest.fixture(scope="module")
 def motor(catalog):
-    return catalog["LI-0400"]
+    return catalog.motor("LI-0400")
 
 
 def demand(t, torque, speed, *, band=None, rest=None, load=None, repeat=False, hold=None):
@@ -51,7 +45,7 @@ def demand(t, torque, speed, *, band=None, rest=None, load=None, repeat=False, h
 # -- catalog ---------------------------------------------------------------------------
 def test_shipped_catalog_spans_the_range(catalog):
     powers = [m.rated_power_w for m in catalog.motors]
-    assert len(catalog) >= 15
+    assert len(catalog.motors) >= 15
     assert min(powers) <= 50 and max(powers) >= 3000
     assert powers == sorted(powers)
     for m in catalog.motors:

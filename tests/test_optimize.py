@@ -37,7 +37,7 @@ def tasks(machine):
 @pytest.fixture(scope="module")
 def motors():
     catalog = load_catalog(EXAMPLE_CATALOG)
-    return [catalog[n] for n in CHOSEN]
+    return [catalog.motor(n) for n in CHOSEN]
 
 
 @pytest.fixture(scope="module")

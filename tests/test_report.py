@@ -15,7 +15,7 @@ from click.testing import CliRunner
 from servosizer.cli import main
 from servosizer.io.files import MARKER
 from servosizer.report.summary import SAMPLE_COLUMNS
-from servosizer.sizing.motor_checks import CHECKS
+from servosizer.sizing.kinds import CHECKS
 
 from .conftest import ROOT
 

@@ -34,7 +34,7 @@ def trapezoid(machine):
 
 def motors_and_drive(machine, names):
     catalog = load_catalog(EXAMPLE_CATALOG)
-    motors = [catalog[n] for n in names]
+    motors = [catalog.motor(n) for n in names]
     return motors, drive_for_motors(machine, motors)
 
 

@@ -14,7 +14,6 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions
 from servosizer.sizing.catalog import load_catalog, parse_catalog
 from servosizer.sizing.demand import transmission_inertia
-from servosizer.sizing.motor_checks import ADVISORY
 from servosizer.sizing.selection import SizingOptions, select_motors
 from servosizer.sizing.transmission import model_transmission
 
@@ -47,7 +46,7 @@ def test_every_axis_gets_the_smallest_drive_train_that_passes(sizing):
         chosen = selection.chosen
         assert chosen.passed and chosen is selection.candidates[len(selection.rejected_smaller)]
         for results in chosen.checks.values():
-            assert all(r.passed for r in results.values() if r.check not in ADVISORY)
+            assert all(r.passed for r in results.values() if not r.advisory)
         # everything tried before fails something, and says what
         for smaller in selection.rejected_smaller:
             assert smaller.failures

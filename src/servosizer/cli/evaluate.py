@@ -18,7 +18,7 @@ from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import build_task
 from servosizer.runtime import DynamicsOptions, Friction
 from servosizer.runtime.checks import KinematicsError
-from servosizer.sizing.motor_checks import rms
+from servosizer.sizing.check_result import rms
 
 from .common import load_machine
 from .options import NON_NEGATIVE, POSITIVE, code_dir_option, model_option, output_option

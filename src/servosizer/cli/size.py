@@ -13,7 +13,7 @@ from rich.table import Table as RichTable
 from servosizer.report.bundle import report_files
 from servosizer.report.summary import Sources
 from servosizer.runtime import Friction
-from servosizer.sizing.motor_checks import CHECK_SHORT
+from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import SizingOptions, select_motors
 
 from .common import Study, run_study
@@ -127,7 +127,7 @@ def print_selection(console: Console, summary: dict) -> None:
         )
         checks.add_row(
             axis,
-            CHECK_SHORT[binding["check"]],
+            CHECKS[binding["check"]].short,
             binding["task"],
             f"{100 * binding['utilisation']:.0f} %" if binding["utilisation"] is not None else "-",
             record["runner_up"] or "-",

@@ -19,7 +19,7 @@ from servosizer.model.names import MOTOR_NAMES
 from servosizer.sizing.catalog import Motor
 from servosizer.sizing.demand import TaskDynamics
 from servosizer.sizing.envelope import RPM
-from servosizer.sizing.motor_checks import ADVISORY, CHECK_SHORT, CHECKS
+from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import Sizing
 
 from .summary import worst_checks
@@ -242,7 +242,7 @@ def utilisation_figure(sizing: Sizing) -> Figure:
     fig, ax = plt.subplots(figsize=(11, 3.8))
     cmap = plt.get_cmap("RdYlGn_r").with_extremes(bad="0.85")
     image = ax.imshow(np.ma.masked_invalid(np.clip(data, 0, 150)), cmap=cmap, vmin=0, vmax=150, aspect="auto")
-    labels = [CHECK_SHORT[c] + (" (advisory)" if c in ADVISORY else "") for c in CHECKS]
+    labels = [c.short + (" (advisory)" if c.advisory else "") for c in CHECKS.values()]
     ax.set_xticks(range(len(CHECKS)), labels, rotation=25, ha="right", fontsize=8)
     ax.set_yticks(
         range(6),

@@ -13,9 +13,10 @@ from typing import TYPE_CHECKING, Any
 from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
 
 from servosizer.model.names import MOTOR_NAMES
-from servosizer.sizing.motor_checks import CHECK_SHORT, CHECK_TITLES, CHECKS
+from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import Candidate, Sizing
 
+from .plot_data import check_labels
 from .summary import worst_checks
 
 if TYPE_CHECKING:
@@ -100,9 +101,8 @@ def render_report(sizing: Sizing, summary: dict[str, Any], figure_data: dict[str
         "report.html.j2",
         {},
         summary=summary,
-        titles=CHECK_TITLES,
-        short=CHECK_SHORT,
-        checks=CHECKS,
+        **check_labels(),
+        checks=list(CHECKS),
         axes=MOTOR_NAMES,
         candidates=candidate_rows(sizing),
         catalog_description=sizing.catalog.description,

@@ -13,7 +13,7 @@ from servosizer.model.names import MOTOR_NAMES
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import Machine
 from servosizer.sizing.envelope import RPM
-from servosizer.sizing.motor_checks import CHECK_SHORT, CHECK_TITLES, CHECKS
+from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import Sizing
 
 from .skeleton import skeletons
@@ -23,6 +23,14 @@ from .summary import worst_checks
 PLOT_POINTS = 800
 #: Poses of the manipulator per task for its 3D view.
 FRAMES = 120
+
+
+def check_labels() -> dict[str, dict[str, str]]:
+    """Every check's title and short title, as the page and the report label them."""
+    return {
+        "titles": {name: check.title for name, check in CHECKS.items()},
+        "short": {name: check.short for name, check in CHECKS.items()},
+    }
 
 
 def _finite(value: float) -> float | None:
@@ -110,7 +118,7 @@ def plot_data(sizing: Sizing, record: dict[str, Any], histories: bool = True) ->
             entry["max_speed_rad_s"] = chosen.motor.max_speed_rad_s
         entry["curves"] = curves
         axes.append(entry)
-    return {"tasks": tasks, "axes": axes, "checks": list(CHECKS), "titles": CHECK_TITLES, "short": CHECK_SHORT}
+    return {"tasks": tasks, "axes": axes, "checks": list(CHECKS), **check_labels()}
 
 
 def _plot_samples(count: int) -> np.ndarray:

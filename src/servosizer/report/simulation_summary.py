@@ -10,7 +10,7 @@ from servosizer import __version__
 from servosizer.io.tables import csv_text
 from servosizer.model.names import Q_NAMES
 from servosizer.runtime import Machine
-from servosizer.sizing.motor_checks import rms
+from servosizer.sizing.check_result import rms
 from servosizer.studies.simulation.simulate import SimulationResult
 
 from .summary import model_record

@@ -12,9 +12,11 @@ from servosizer import __version__
 from servosizer.io.tables import csv_text
 from servosizer.model.names import Q_NAMES
 from servosizer.runtime import DriveParameters, Machine
+from servosizer.sizing.check_result import CheckResult
 from servosizer.sizing.demand import axis_figures
-from servosizer.sizing.motor_checks import CHECK_TITLES, CHECKS, NOT_CHECKED, CheckResult
-from servosizer.sizing.parts import CURVE_RULE, Gearhead, Screw
+from servosizer.sizing.kinds import CHECKS, TRANSMISSION_KINDS
+from servosizer.sizing.motor_checks import NOT_CHECKED
+from servosizer.sizing.parts import CURVE_RULE
 from servosizer.sizing.selection import LOSS_MODELS, Candidate, Drivetrain, Sizing
 
 
@@ -96,22 +98,9 @@ def drivetrain_record(train: Drivetrain) -> dict[str, Any]:
         )
     }
     transmission, part = train.transmission, train.transmission.part
-    out["screw"] = (
-        part_record(
-            part,
-            "ball screw",
-            lead_m=part.lead_m,
-            nominal_diameter_m=part.nominal_diameter_m,
-            shaft_inertia_kg_m2=transmission.inertia_kg_m2,
-        )
-        if isinstance(part, Screw)
-        else None
-    )
-    out["gearhead"] = (
-        part_record(part, "gearhead", ratio=part.ratio, input_inertia_kg_m2=part.input_inertia_kg_m2)
-        if isinstance(part, Gearhead)
-        else None
-    )
+    for kind in TRANSMISSION_KINDS:
+        fitted = part is not None and part.family == kind.family
+        out[kind.family] = part_record(part, kind.label, **part.figures(transmission)) if fitted else None
     out["transmission"] = (
         {"kind": "the model's own drive", "inertia_kg_m2": transmission.inertia_kg_m2} if part is None else None
     )
@@ -209,7 +198,7 @@ def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str
         "total_rated_power_w": sum(s.chosen.motor.rated_power_w for s in sizing.selections if s.chosen is not None),
         "drive": drive_record(sizing.drive),
         "iterations": [list(choice) for choice in sizing.history],
-        "checks": {check: CHECK_TITLES[check] for check in CHECKS},
+        "checks": {name: check.title for name, check in CHECKS.items()},
         "not_checked": list(NOT_CHECKED),
         "axes": axes,
     }

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
-from pydantic import Field, model_validator
+from pydantic import BaseModel, Field, create_model, model_validator
 
 from ..io.errors import InputError
 from ..io.toml_input import StrictModel, item_locator, parse_toml, read_toml, validate
+from .kinds import FAMILIES
 from .parts import Amplifier, Gearhead, Motor, Resistor, Screw
 
 #: The shipped default catalog (real parts) and the example of the format.
@@ -31,64 +33,85 @@ class CatalogMeta(StrictModel):
     description: str = ""
 
 
-class CatalogSpec(StrictModel):
+class _CatalogFamilies(StrictModel):
     catalog: CatalogMeta
-    motor: list[Motor] = Field(min_length=1)
-    amplifier: list[Amplifier] = Field(default_factory=list)
-    screw: list[Screw] = Field(default_factory=list)
-    gearhead: list[Gearhead] = Field(default_factory=list)
-    resistor: list[Resistor] = Field(default_factory=list)
 
     @model_validator(mode="after")
-    def _unique(self) -> CatalogSpec:
-        for family in ("motor", "amplifier", "screw", "gearhead", "resistor"):
+    def _unique(self) -> _CatalogFamilies:
+        for family in FAMILIES:
             seen: set[str] = set()
             for k, part in enumerate(getattr(self, family)):
                 if part.name in seen:
                     raise ValueError(f"{family}[{k}]: name {part.name!r} appears twice")
                 seen.add(part.name)
-        motors = {m.name for m in self.motor}
-        for k, amplifier in enumerate(self.amplifier):
+        motors = {m.name for m in self.motor}  # type: ignore[attr-defined]
+        for k, amplifier in enumerate(self.amplifier):  # type: ignore[attr-defined]
             unknown = [name for name in amplifier.motors if name not in motors]
             if unknown:
                 raise ValueError(f"amplifier[{k}] ({amplifier.name!r}).motors: no motor named {unknown[0]!r}")
         return self
 
 
+#: The catalog file's schema: a list per family of :data:`~servosizer.sizing.kinds.FAMILIES` (motors required).
+CatalogSpec = create_model(
+    "CatalogSpec",
+    __base__=_CatalogFamilies,
+    **{
+        family: (list[part], Field(min_length=1) if family == "motor" else Field(default_factory=list))  # type: ignore[valid-type]
+        for family, part in FAMILIES.items()
+    },
+)
+
+
 class Catalog:
     """Parts ordered from the smallest, by each family's documented order (``sort_key``)."""
 
-    def __init__(self, spec: CatalogSpec, source: str) -> None:
-        self.name = spec.catalog.name
-        self.description = spec.catalog.description
+    def __init__(self, spec: BaseModel, source: str) -> None:
+        self.name = spec.catalog.name  # type: ignore[attr-defined]
+        self.description = spec.catalog.description  # type: ignore[attr-defined]
         self.source = source
-        self.motors: tuple[Motor, ...] = tuple(sorted(spec.motor, key=Motor.sort_key))
-        self.amplifiers: tuple[Amplifier, ...] = tuple(sorted(spec.amplifier, key=Amplifier.sort_key))
-        self.screws: tuple[Screw, ...] = tuple(sorted(spec.screw, key=Screw.sort_key))
-        self.gearheads: tuple[Gearhead, ...] = tuple(sorted(spec.gearhead, key=Gearhead.sort_key))
-        self.resistors: tuple[Resistor, ...] = tuple(sorted(spec.resistor, key=Resistor.sort_key))
+        self._families: dict[str, tuple[Any, ...]] = {
+            family: tuple(sorted(getattr(spec, family), key=part.sort_key)) for family, part in FAMILIES.items()
+        }
 
-    def __getitem__(self, name: str) -> Motor:
+    def family(self, name: str) -> tuple[Any, ...]:
+        """The parts of one family (``motor``, ``screw``, ...), smallest first."""
+        return self._families[name]
+
+    @property
+    def motors(self) -> tuple[Motor, ...]:
+        return self._families["motor"]
+
+    @property
+    def amplifiers(self) -> tuple[Amplifier, ...]:
+        return self._families["amplifier"]
+
+    @property
+    def screws(self) -> tuple[Screw, ...]:
+        return self._families["screw"]
+
+    @property
+    def gearheads(self) -> tuple[Gearhead, ...]:
+        return self._families["gearhead"]
+
+    @property
+    def resistors(self) -> tuple[Resistor, ...]:
+        return self._families["resistor"]
+
+    def motor(self, name: str) -> Motor:
+        """The motor named ``name``; a :class:`CatalogError` naming the catalog if there is none."""
         for motor in self.motors:
             if motor.name == name:
                 return motor
-        raise KeyError(f"no motor {name!r} in catalog {self.name!r}")
-
-    def __len__(self) -> int:
-        return len(self.motors)
+        raise CatalogError(f"no motor {name!r} in catalog {self.name!r}", file=self.source, entry=name)
 
     def amplifiers_for(self, motor: Motor) -> tuple[Amplifier, ...]:
         """The amplifiers its vendor pairs with ``motor``, smallest first."""
         return tuple(a for a in self.amplifiers if motor.name in a.motors)
 
     def counts(self) -> dict[str, int]:
-        return {
-            "motors": len(self.motors),
-            "amplifiers": len(self.amplifiers),
-            "screws": len(self.screws),
-            "gearheads": len(self.gearheads),
-            "resistors": len(self.resistors),
-        }
+        """How many parts of each family (``motors``, ``screws``, ...)."""
+        return {f"{family}s": len(parts) for family, parts in self._families.items()}
 
 
 def parse_catalog(data: dict, source: str) -> Catalog:

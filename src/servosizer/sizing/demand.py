@@ -12,7 +12,7 @@ import numpy as np
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
 from .catalog import Motor
-from .motor_checks import AxisDemand, rms
+from .check_result import AxisDemand, rms
 
 
 def axis_demand(

@@ -1,4 +1,5 @@
-"""The checks of one motor against one axis's demand over one task, each with its margin.
+"""The checks of one motor against one axis's demand over one task, each with its margin, and their
+declarations (:data:`CHECKS`).
 
 Utilisation is demand / capacity (1.0 = at the limit); margin = 1 - utilisation.
 Every check works on the samples of a task: torque and speed at each sample,
@@ -8,54 +9,12 @@ integrals by the trapezoidal rule over the sample times.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
+from .check_result import AxisDemand, CheckResult, not_checked, ratio, rms, time_average
 from .parts import Motor
-
-#: Checks in report order: the motor's, then the drive train's; "advisory" ones are reported but do
-#: not decide a selection.
-MOTOR_CHECKS = ("peak_torque", "speed", "rms_torque", "thermal", "holding", "inertia_ratio", "regeneration")
-SCREW_CHECKS = ("screw_critical_speed", "screw_buckling", "screw_life", "screw_static")
-GEARHEAD_CHECKS = ("gearhead_torque", "gearhead_speed")
-CHECKS = (*MOTOR_CHECKS, *SCREW_CHECKS, *GEARHEAD_CHECKS, "amplifier_current", "braking")
-ADVISORY = frozenset({"regeneration"})
-CHECK_TITLES = {
-    "peak_torque": "peak torque vs peak curve at the same speed",
-    "speed": "maximum speed",
-    "rms_torque": "RMS torque vs S1 at the mean speed",
-    "thermal": "winding temperature rise (thermal model)",
-    "holding": "holding torque at rest, with the friction band",
-    "inertia_ratio": "load inertia / rotor inertia",
-    "regeneration": "regenerated energy vs amplifier absorption",
-    "screw_critical_speed": "screw speed vs 0.8 x critical speed (and the nut's limit)",
-    "screw_buckling": "peak compressive axial force vs 0.5 x Euler buckling load",
-    "screw_life": "required life vs L10 from the cubic-mean load",
-    "screw_static": "safety factor x peak |axial force| vs C0a",
-    "gearhead_torque": "gearhead output torque: peak vs T2B, RMS vs T2N",
-    "gearhead_speed": "gearhead input speed: peak vs n1Max, mean vs n1N",
-    "amplifier_current": "motor current (|M| / k_t): peak and RMS vs the amplifier",
-    "braking": "braking energy vs the bus capacitors, mean regenerated power vs the resistor",
-}
-
-CHECK_SHORT = {
-    "peak_torque": "peak torque",
-    "speed": "speed",
-    "rms_torque": "RMS torque",
-    "thermal": "thermal",
-    "holding": "holding",
-    "inertia_ratio": "inertia ratio",
-    "regeneration": "regeneration",
-    "screw_critical_speed": "screw critical speed",
-    "screw_buckling": "screw buckling",
-    "screw_life": "screw life",
-    "screw_static": "screw static load",
-    "gearhead_torque": "gearhead torque",
-    "gearhead_speed": "gearhead speed",
-    "amplifier_current": "amplifier current",
-    "braking": "braking",
-}
+from .registry import Check, CheckContext
 
 #: What the checks leave out (said in every report).
 NOT_CHECKED = (
@@ -66,83 +25,6 @@ NOT_CHECKED = (
     "friction in the manipulator's joints (the paper's model: only the drives' preload friction Mt0)",
     "torque peaks between samples (checks see the task's samples only; raise rate_hz to sample finer)",
 )
-
-
-@dataclass(frozen=True)
-class AxisDemand:
-    """What one axis asks of its motor over one task (motor side, SI)."""
-
-    t_s: np.ndarray
-    torque_nm: np.ndarray  # signed motor torque, friction by the sign rule where the motor moves
-    band_nm: np.ndarray  # friction band half-width where the drive is at rest (0 elsewhere)
-    speed_rad_s: np.ndarray
-    at_rest: np.ndarray  # bool: speed and acceleration zero
-    load_inertia_kg_m2: np.ndarray  # inertia the axis reflects to its motor shaft, other motors held
-    repeat: bool  # the task is a cycle repeated without end
-    hold_t_s: np.ndarray  # times of the task's rest states: rest samples, and the start and end poses held
-    hold_torque_nm: np.ndarray  # worst-end |torque| (friction band included) in those rest states
-
-    @property
-    def worst_torque_nm(self) -> np.ndarray:
-        """|torque| at the worst end of the friction band."""
-        return np.abs(self.torque_nm) + self.band_nm
-
-    @property
-    def duration_s(self) -> float:
-        return float(self.t_s[-1] - self.t_s[0])
-
-
-@dataclass(frozen=True)
-class CheckResult:
-    """One check's outcome; ``sample`` is where the utilisation peaks (None for a cycle integral)."""
-
-    check: str
-    utilisation: float
-    demand: float
-    capacity: float
-    unit: str
-    sample: int | None
-    detail: str
-    extra: dict[str, float] = field(default_factory=dict)  # further figures of the check (SI, named)
-    checked: bool = True  # False: a figure it needs is not published (or it does not apply); see detail
-
-    @property
-    def margin(self) -> float:
-        return 1.0 - self.utilisation
-
-    @property
-    def passed(self) -> bool:
-        """True when within its limit; a check that could not be made does not fail."""
-        return not self.checked or self.utilisation <= 1.0
-
-    @property
-    def advisory(self) -> bool:
-        return self.check in ADVISORY
-
-    @property
-    def status(self) -> str:
-        if self.checked:
-            return "passed" if self.passed else "failed"
-        return "not checked"
-
-
-def not_checked(check: str, reason: str) -> CheckResult:
-    """A check that cannot be made, saying why (e.g. "not published: the motor's k_t")."""
-    nan = float("nan")
-    return CheckResult(check, nan, nan, nan, "", None, f"not checked: {reason}", checked=False)
-
-
-def time_average(t_s: np.ndarray, values: np.ndarray) -> float:
-    """The mean of ``values`` over time (trapezoidal rule)."""
-    duration = float(t_s[-1] - t_s[0])
-    if duration <= 0.0:
-        return float(np.mean(values))
-    return float(np.trapezoid(values, t_s) / duration)
-
-
-def rms(t_s: np.ndarray, values: np.ndarray) -> float:
-    """The root mean square of ``values`` over time."""
-    return math.sqrt(time_average(t_s, np.asarray(values) ** 2))
 
 
 def thermal_rise(t_s: np.ndarray, heating: np.ndarray, time_constant_s: float, periodic: bool) -> np.ndarray:
@@ -182,11 +64,11 @@ def peak_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio:
     """|M| + band at each sample against the peak curve at that sample's speed."""
     t, speed, torque = demand.t_s, np.abs(demand.speed_rad_s), demand.worst_torque_nm
     peak_capacity = motor.peak_torque_at(speed)
-    ratio = _ratio(torque, peak_capacity)
-    k = int(np.argmax(ratio))
+    use = ratio(torque, peak_capacity)
+    k = int(np.argmax(use))
     return CheckResult(
         "peak_torque",
-        float(ratio[k]),
+        float(use[k]),
         float(torque[k]),
         float(peak_capacity[k]),
         "N·m",
@@ -218,7 +100,7 @@ def rms_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: 
     s1_at_mean = float(motor.continuous_torque_at(np.array([mean_speed]))[0])
     return CheckResult(
         "rms_torque",
-        float(_ratio(np.array([torque_rms]), np.array([s1_at_mean]))[0]),
+        float(ratio(np.array([torque_rms]), np.array([s1_at_mean]))[0]),
         torque_rms,
         s1_at_mean,
         "N·m",
@@ -260,29 +142,8 @@ def inertia_ratio_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_rati
     )
 
 
-#: The motor's own checks, the cheapest first (the order a selection screens candidates in).
-MOTOR_CHECK_FUNCTIONS = {
-    "inertia_ratio": inertia_ratio_check,
-    "speed": speed_check,
-    "holding": holding_check,
-    "peak_torque": peak_torque_check,
-    "rms_torque": rms_torque_check,
-    "thermal": thermal_check,
-}
-
-
-def check_motor(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> dict[str, CheckResult]:
-    """Every check of ``motor`` alone on ``demand``, in report order (regeneration needs its amplifier:
-    :func:`regeneration_check`)."""
-    return {
-        name: MOTOR_CHECK_FUNCTIONS[name](motor, demand, rotor_inertia_max_ratio)
-        for name in MOTOR_CHECKS
-        if name in MOTOR_CHECK_FUNCTIONS
-    }
-
-
 def _thermal(t: np.ndarray, torque: np.ndarray, s1: np.ndarray, tau_s: float, periodic: bool) -> CheckResult:
-    heating = _ratio(torque, s1) ** 2
+    heating = ratio(torque, s1) ** 2
     rise = thermal_rise(t, heating, tau_s, periodic)
     k = int(np.argmax(rise))
     time_above = float(np.trapezoid((torque > s1).astype(float), t))
@@ -327,10 +188,52 @@ def regenerated_energy_j(motor: Motor, demand: AxisDemand) -> float:
     return float(np.trapezoid(returned_power_w(motor, demand), demand.t_s))
 
 
-def _ratio(demand: np.ndarray, capacity: np.ndarray) -> np.ndarray:
-    """demand / capacity, infinite where a positive demand meets no capacity."""
-    demand = np.asarray(demand, dtype=float)
-    capacity = np.asarray(capacity, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        out = np.where(capacity > 0, demand / np.where(capacity > 0, capacity, 1.0), np.where(demand > 0, np.inf, 0.0))
-    return out
+def _motor_check(name: str, title: str, short: str, cost: int, function) -> Check:
+    return Check(
+        name,
+        title,
+        short,
+        family="motor",
+        stage="mechanical",
+        cost=cost,
+        evaluate=lambda context: function(context.motor, context.demand, context.inertia_ratio_max),
+    )
+
+
+def _regeneration(context: CheckContext) -> CheckResult:
+    amplifier = context.amplifier
+    absorb = amplifier.absorbable_energy_j if amplifier is not None else context.motor.amplifier_absorb_j
+    return regeneration_check(context.motor, context.demand, absorb)
+
+
+#: The motor's own checks in report order: name, title, short title, cost (the order a selection
+#: screens candidates in, the cheapest first) and function.
+_MOTOR_CHECKS = (
+    ("peak_torque", "peak torque vs peak curve at the same speed", "peak torque", 4, peak_torque_check),
+    ("speed", "maximum speed", "speed", 2, speed_check),
+    ("rms_torque", "RMS torque vs S1 at the mean speed", "RMS torque", 5, rms_torque_check),
+    ("thermal", "winding temperature rise (thermal model)", "thermal", 6, thermal_check),
+    ("holding", "holding torque at rest, with the friction band", "holding", 3, holding_check),
+    ("inertia_ratio", "load inertia / rotor inertia", "inertia ratio", 1, inertia_ratio_check),
+)
+
+#: The motor's checks, in report order. Regeneration is made with the amplifier, whose bus takes the energy.
+CHECKS = (
+    *(_motor_check(*row) for row in _MOTOR_CHECKS),
+    Check(
+        "regeneration",
+        "regenerated energy vs amplifier absorption",
+        "regeneration",
+        family="motor",
+        stage="electrical",
+        cost=20,
+        evaluate=_regeneration,
+        advisory=True,
+    ),
+)
+
+
+def check_motor(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> dict[str, CheckResult]:
+    """Every check of ``motor`` alone on ``demand``, in report order (regeneration needs its amplifier:
+    :func:`regeneration_check`)."""
+    return {row[0]: row[4](motor, demand, rotor_inertia_max_ratio) for row in _MOTOR_CHECKS}

@@ -16,8 +16,8 @@ import numpy as np
 from ..model.names import Q_NAMES
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
+from .check_result import AxisDemand
 from .demand import axis_demand
-from .motor_checks import AxisDemand
 from .transmission import Transmission
 
 #: The loss models: the paper's preload friction alone, or with the parts' efficiency as a power loss.
@@ -50,12 +50,6 @@ class AxisResponse:
 
     def axial_force(self, rotor_inertia_kg_m2: float) -> np.ndarray | None:
         return None if self.axial_force_n is None else self._at(self.axial_force_n, rotor_inertia_kg_m2)
-
-    def output_torque(self, rotor_inertia_kg_m2: float) -> np.ndarray:
-        """A gearhead's output torque: its ratio times the torque it takes in."""
-        part = self.transmission.part
-        ratio = getattr(part, "ratio", 1.0)
-        return ratio * self.through(rotor_inertia_kg_m2)
 
     def motor_torque(self, rotor_inertia_kg_m2: float, losses: Losses) -> np.ndarray:
         """The motor torque; with ``efficiency``, the power through the transmission loses 1 - eta."""

@@ -11,7 +11,6 @@ no longer changes.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field, replace
 
@@ -22,22 +21,13 @@ from ..model.names import MOTOR_NAMES
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, Friction, Machine
 from .catalog import Catalog
+from .check_result import AxisDemand, CheckResult
 from .demand import TaskDynamics, evaluate_task
-from .drivetrain_checks import amplifier_current_check, braking_check, gearhead_checks, screw_checks
-from .motor_checks import (
-    CHECKS,
-    GEARHEAD_CHECKS,
-    MOTOR_CHECK_FUNCTIONS,
-    SCREW_CHECKS,
-    AxisDemand,
-    CheckResult,
-    not_checked,
-    regeneration_check,
-    returned_power_w,
-)
-from .parts import Amplifier, Gearhead, Motor, Resistor, Screw
+from .kinds import CHECKS, report_order, stage_groups, transmission_options
+from .parts import Amplifier, Motor, Resistor
+from .registry import CheckContext
 from .response import AxisResponse, Losses, axis_responses, response_key
-from .transmission import Transmission, model_transmission, transmission_options
+from .transmission import Transmission, model_transmission
 
 #: What each loss model means (said in the report).
 LOSS_MODELS = {
@@ -187,7 +177,7 @@ class _Evaluator:
 
     def _response_key(self, transmission: Transmission) -> tuple:
         pin = self.pinned.get(transmission.axis, Pin())
-        rotor = self.catalog[pin.motor].rotor_inertia_kg_m2 if pin.motor is not None else None
+        rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
         return (*response_key(transmission), rotor)
 
     def _compute_responses(self) -> None:
@@ -211,80 +201,47 @@ class _Evaluator:
             self._last_demands = (key, demands)
         return self._last_demands[1]
 
+    def contexts(
+        self,
+        motor: Motor,
+        transmission: Transmission,
+        amplifier: Amplifier | None = None,
+        resistor: Resistor | None = None,
+    ) -> list[CheckContext]:
+        """What the checks of this drive train see on each task."""
+        drives, ratio_max = self.machine.model.spec.drives, self.options.inertia_ratio_max
+        has_amplifiers = bool(self.catalog.amplifiers)
+        return [
+            CheckContext(motor, transmission, demand, response, drives, ratio_max, amplifier, resistor, has_amplifiers)
+            for response, demand in zip(self.responses(transmission), self.demands(motor, transmission), strict=True)
+        ]
+
     def mechanical_checks(
         self, motor: Motor, transmission: Transmission, screen: bool = False
     ) -> tuple[dict[str, dict[str, CheckResult]], bool]:
         """Motor and transmission checks on every task, and whether all were made.
 
-        ``screen``: stop at the first check (cheapest first) that fails on some task: the candidate
-        is rejected, and the checks not made are not needed to know it.
+        ``screen``: stop after the first group of checks (cheapest first) that fails on some task:
+        the candidate is rejected, and the checks not made are not needed to know it.
         """
-        responses, demands = self.responses(transmission), self.demands(motor, transmission)
-        out: dict[str, dict[str, CheckResult]] = {r.task.name: {} for r in responses}
-        for name, check in MOTOR_CHECK_FUNCTIONS.items():
-            for response, demand in zip(responses, demands, strict=True):
-                out[response.task.name][name] = check(motor, demand, self.options.inertia_ratio_max)
-            if screen and any(not results[name].passed for results in out.values()):
+        contexts = self.contexts(motor, transmission)
+        out: dict[str, dict[str, CheckResult]] = {c.task.name: {} for c in contexts}
+        for group in stage_groups("mechanical"):
+            for context in contexts:
+                out[context.task.name] |= {check.name: check.run(context) for check in group}
+            if screen and any(not results[c.name].passed for results in out.values() for c in group):
                 return out, False
-        for response, demand in zip(responses, demands, strict=True):
-            out[response.task.name] |= self._transmission_checks(motor, transmission, response, demand)
-        return out, not screen or all(r.passed or r.advisory for results in out.values() for r in results.values())
-
-    def _transmission_checks(
-        self, motor: Motor, transmission: Transmission, response: AxisResponse, demand: AxisDemand
-    ) -> dict[str, CheckResult]:
-        model = self.machine.model.spec.drives
-        task, part, axis = response.task, transmission.part, transmission.axis
-        checks: dict[str, CheckResult] = {}
-        if isinstance(part, Screw):
-            checks = screw_checks(
-                part,
-                task.t,
-                demand.speed_rad_s,
-                response.axial_force(motor.rotor_inertia_kg_m2),  # type: ignore[arg-type]
-                free_length_m=model.screws.free_length_m[axis] if model.screws.free_length_m else None,
-                fixity=model.screws.end_fixity,
-                load_factor=model.screws.load_factor,
-                static_safety_factor=model.screws.static_safety_factor,
-                required_life_h=task.required_life_h,
-                repeat=task.repeat,
-            )
-        elif isinstance(part, Gearhead):
-            checks = gearhead_checks(
-                part, task.t, demand.speed_rad_s, response.output_torque(motor.rotor_inertia_kg_m2)
-            )
-        return checks | _absent_transmission_checks(axis, part)
+        return out, True
 
     def electrical_checks(
         self, motor: Motor, transmission: Transmission, amplifier: Amplifier | None, resistor: Resistor | None
     ) -> dict[str, dict[str, CheckResult]]:
-        """Regeneration, amplifier current and braking on every task."""
-        out: dict[str, dict[str, CheckResult]] = {}
-        for response, demand in zip(self.responses(transmission), self.demands(motor, transmission), strict=True):
-            task = response.task
-            absorb = amplifier.absorbable_energy_j if amplifier is not None else motor.amplifier_absorb_j
-            checks = {"regeneration": regeneration_check(motor, demand, absorb)}
-            if amplifier is None and self.catalog.amplifiers:
-                checks["amplifier_current"] = CheckResult(
-                    "amplifier_current",
-                    math.inf,
-                    math.nan,
-                    math.nan,
-                    "A",
-                    None,
-                    "no amplifier of the catalog is paired with this motor: the drive train is incomplete",
-                )
-            elif amplifier is None:
-                checks["amplifier_current"] = not_checked(
-                    "amplifier_current", "no amplifier for this motor in the catalog"
-                )
-            else:
-                checks["amplifier_current"] = amplifier_current_check(
-                    amplifier, motor.torque_constant_nm_per_a, task.t, demand.worst_torque_nm
-                )
-            checks["braking"] = braking_check(amplifier, resistor, task.t, returned_power_w(motor, demand), task.repeat)
-            out[task.name] = checks
-        return out
+        """The checks made with the amplifier and resistor (regeneration, amplifier current, braking) on every task."""
+        checks = [check for group in stage_groups("electrical") for check in group]
+        return {
+            context.task.name: {check.name: check.run(context) for check in checks}
+            for context in self.contexts(motor, transmission, amplifier, resistor)
+        }
 
     def candidate(self, motor: Motor, transmission: Transmission) -> Candidate:
         """The drive train of ``motor`` on ``transmission`` with the smallest amplifier and resistor that pass.
@@ -299,11 +256,13 @@ class _Evaluator:
         for amplifier in self.catalog.amplifiers_for(motor) or (None,):
             for resistor in (None, *self.catalog.resistors) if amplifier is not None else (None,):
                 electrical = self.electrical_checks(motor, transmission, amplifier, resistor)
-                checks = {task: _ordered(mechanical[task] | electrical[task]) for task in mechanical}
-                last = Candidate(Drivetrain(motor, transmission, amplifier, resistor), checks)
+                checks = {task: report_order(mechanical[task] | electrical[task]) for task in mechanical}
+                last = Candidate(Drivetrain(motor, transmission, amplifier, resistor), checks)  # type: ignore[arg-type]
                 if last.passed:
                     return last
-                if any(not r.passed for checks in electrical.values() for r in checks.values() if r.check != "braking"):
+                if any(
+                    not r.passed and not _about_resistor(r) for results in electrical.values() for r in results.values()
+                ):
                     break  # the amplifier fails on current: no resistor helps, a larger amplifier may
         assert last is not None
         return last
@@ -324,22 +283,9 @@ class _Evaluator:
                     yield motor, transmission
 
 
-def _ordered(checks: dict[str, CheckResult]) -> dict[str, CheckResult]:
-    return {name: checks[name] for name in CHECKS if name in checks}
-
-
-def _absent_transmission_checks(axis: int, part: Screw | Gearhead | None) -> dict[str, CheckResult]:
-    """The transmission checks that do not apply on this axis, or cannot be made, saying why."""
-    out = {}
-    screw_reason = "a wrist axis has no screw" if axis >= 3 else "no catalog screw: the model's own drive"
-    gear_reason = "a screw axis has no gearhead" if axis < 3 else "no catalog gearhead: the model's own drive"
-    if not isinstance(part, Screw):
-        for check in SCREW_CHECKS:
-            out[check] = not_checked(check, screw_reason)
-    if not isinstance(part, Gearhead):
-        for check in GEARHEAD_CHECKS:
-            out[check] = not_checked(check, gear_reason)
-    return out
+def _about_resistor(result: CheckResult) -> bool:
+    """Whether a result judges the braking resistor (another resistor may pass it)."""
+    return CHECKS[result.check].family == "resistor"
 
 
 def select_axis(evaluator: _Evaluator, axis: int) -> AxisSelection:
@@ -437,7 +383,7 @@ def _pinned_drive(
         if pin.motor is None or pin.transmission is None:
             continue
         transmission = next(t for t in transmission_options(machine.model, catalog, axis) if t.name == pin.transmission)
-        drive = transmission.apply(drive, catalog[pin.motor].rotor_inertia_kg_m2)
+        drive = transmission.apply(drive, catalog.motor(pin.motor).rotor_inertia_kg_m2)
     return drive
 
 
@@ -543,8 +489,8 @@ def study_motors(
     if len(names) != 6:
         raise SizingError(f"six names M1,...,M6, got {len(names)}: {','.join(names)!r}", field="motors")
     try:
-        chosen = [catalog[name] for name in names]
-    except KeyError as error:
-        raise SizingError(str(error.args[0]), field="motors") from None
+        chosen = [catalog.motor(name) for name in names]
+    except InputError as error:
+        raise SizingError(str(error), field="motors") from None
     trains = [Drivetrain(m, model_transmission(machine.model, k)) for k, m in enumerate(chosen)]
     return chosen, apply_drivetrains(base, trains), f"given on the command line, from {catalog.source}"

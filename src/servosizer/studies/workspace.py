@@ -12,7 +12,7 @@ from servosizer.motion.moves import TOOL_DOWN, LinearMove
 from servosizer.motion.task_motion import check_sampling
 from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.runtime.checks import RangeLimitError, SingularityError, UnreachableError
-from servosizer.sizing.motor_checks import rms
+from servosizer.sizing.check_result import rms
 
 #: Status of a grid point.
 OK, UNREACHABLE, SINGULAR, OUT_OF_RANGE = 0, 1, 2, 3

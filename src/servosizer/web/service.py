@@ -21,8 +21,8 @@ from servosizer.report.summary import Sources, summary_dict
 from servosizer.runtime import Machine
 from servosizer.runtime.library import ModelLibrary, load_library
 from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
+from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_motors
-from servosizer.sizing.transmission import transmission_options
 
 #: What a bad request raises: answered 422 with the message and its location.
 INPUT_ERRORS = (InputError,)

@@ -17,8 +17,8 @@ from servosizer.motion.profiles import Profile, sample_times
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.sizing.catalog import Catalog, Motor
+from servosizer.sizing.check_result import rms, time_average
 from servosizer.sizing.demand import drive_for_motors
-from servosizer.sizing.motor_checks import rms, time_average
 from servosizer.sizing.selection import select_motors
 
 from .drive_design import DesignProblem, optimise_drives

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from servosizer.sizing.catalog import Motor
-from servosizer.sizing.motor_checks import rms, time_average
+from servosizer.sizing.check_result import rms, time_average
 
 #: Sharpness of the smooth maximum over the samples.
 SOFT_MAX_SHARPNESS = 200.0

@@ -155,9 +155,9 @@ def _lanes(
                 if catalog is None:
                     raise InputError(f"case {index}: motors need a catalog")
                 try:
-                    motors = [catalog[name] for name in names]
-                except KeyError as error:
-                    raise InputError(f"case {index}: motors: {error.args[0]}") from None
+                    motors = [catalog.motor(name) for name in names]
+                except InputError as error:
+                    raise InputError(f"case {index}: motors: {error}", field="motors", row=index) from None
                 drives[names] = (_rotor_swap(nominal.drive, nominal.motors, motors), motors)
         drive, motors = drives[names]
         kind = case.controller or nominal.controller

@@ -1,9 +1,4 @@
-"""The parts a drive train is built of, as catalog entries: motor, amplifier, ball screw, gearhead, resistor.
-
-Each part carries its ``source`` (document title, address, page). A figure its source
-does not publish is absent (``None``), and the check that needs it says so. Speeds are
-in rpm and inertias in kg·m², as the entries give them; :class:`Motor` answers in SI.
-"""
+"""A servomotor catalog entry: ratings, torque-speed envelopes and the constants the checks use (SI answers)."""
 
 from __future__ import annotations
 
@@ -13,15 +8,8 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, field_validator, model_validator
 
-from ..io.toml_input import StrictModel
-from .envelope import RPM, TorqueSpeedCurve
-
-Curve = Annotated[
-    list[Annotated[list[float], Field(min_length=2, max_length=2)]],
-    Field(min_length=2),
-]
-Positive = Annotated[float, Field(gt=0.0)]
-Fraction = Annotated[float, Field(gt=0.0, le=1.0)]
+from ..envelope import RPM, TorqueSpeedCurve
+from .base import Curve, Part, Positive
 
 #: How the envelopes of a motor without published curve points are built (said in the report).
 CURVE_RULE = (
@@ -29,38 +17,6 @@ CURVE_RULE = (
     "speed, falling linearly to rated torque x rated/max speed at the maximum speed; peak = peak torque "
     "from 0 to the rated speed, falling linearly to peak torque x rated/max speed at the maximum speed"
 )
-
-
-class Source(StrictModel):
-    """Where an entry's figures come from."""
-
-    title: str = Field(min_length=1)
-    address: str = ""
-    page: str = ""
-
-    def cite(self) -> str:
-        """One line: title, page, address."""
-        return ", ".join(part for part in (self.title, self.page, self.address) if part)
-
-
-class Part(StrictModel):
-    """What every catalog entry has: a unique name, its maker and its source."""
-
-    name: str = Field(min_length=1)
-    vendor: str = ""
-    series: str = ""
-    source: Source | str = Field(description="a table {title, address, page}, or a short text")
-    price: Positive | None = Field(default=None, description="in the catalog's currency, where published")
-    notes: str = Field(default="", description="conditions, conversions and derived figures")
-
-    @property
-    def citation(self) -> str:
-        return self.source if isinstance(self.source, str) else self.source.cite()
-
-    @property
-    def representative(self) -> bool:
-        """True for an example entry that is no vendor's data."""
-        return self.citation.lower().startswith("representative")
 
 
 def _check_curve(points: list[list[float]]) -> list[list[float]]:
@@ -211,101 +167,3 @@ class Motor(Part):
             self.rotor_inertia_kg_m2,
             self.name,
         )
-
-
-class Amplifier(Part):
-    """A servo amplifier (drive) and the motors its vendor pairs it with."""
-
-    motors: list[str] = Field(min_length=1, description="names of the catalog motors it drives")
-    continuous_current_a: Positive | None = Field(default=None, description="rated output current, A rms")
-    peak_current_a: Positive | None = Field(default=None, description="maximum output current, A rms")
-    bus_voltage_v: Positive | None = Field(default=None, description="DC bus voltage at which braking starts")
-    absorbable_energy_j: Annotated[float, Field(ge=0.0)] | None = Field(
-        default=None, description="regenerated energy the bus capacitors take without a resistor"
-    )
-    builtin_resistor_ohm: Positive | None = None
-    builtin_resistor_average_w: Positive | None = Field(
-        default=None, description="mean regenerated power the built-in resistor takes"
-    )
-    min_resistance_ohm: Positive | None = Field(default=None, description="smallest external resistor allowed")
-
-    def sort_key(self) -> tuple:
-        return (
-            self.continuous_current_a if self.continuous_current_a is not None else math.inf,
-            self.price if self.price is not None else math.inf,
-            self.name,
-        )
-
-
-class Resistor(Part):
-    """An external braking (regeneration) resistor."""
-
-    resistance_ohm: Positive
-    rated_power_w: Positive = Field(description="nominal power")
-    average_absorb_w: Positive | None = Field(
-        default=None, description="mean regenerated power it takes (the vendor's absorption rating)"
-    )
-
-    def sort_key(self) -> tuple:
-        return (self.average_absorb_w or self.rated_power_w, self.rated_power_w, self.name)
-
-
-class Screw(Part):
-    """A ball screw: shaft, lead and load ratings."""
-
-    nominal_diameter_m: Positive
-    root_diameter_m: Positive
-    lead_m: Positive
-    dynamic_load_n: Positive = Field(description="basic dynamic load rating Ca")
-    static_load_n: Positive | None = Field(default=None, description="basic static load rating C0a")
-    shaft_inertia_kg_m2_per_m: Positive | None = None
-    preload_torque_nm: Annotated[float, Field(ge=0.0)] | None = None
-    max_speed_rpm: Positive | None = Field(default=None, description="the nut's limit (DN value)")
-    efficiency: Fraction | None = None
-
-    @model_validator(mode="after")
-    def _diameters(self) -> Screw:
-        if self.root_diameter_m > self.nominal_diameter_m:
-            raise ValueError(
-                f"root_diameter_m {self.root_diameter_m} exceeds nominal_diameter_m {self.nominal_diameter_m}"
-            )
-        return self
-
-    @property
-    def inertia_per_m(self) -> float:
-        """Shaft inertia per metre: the published figure, or a steel cylinder of the nominal diameter."""
-        if self.shaft_inertia_kg_m2_per_m is not None:
-            return self.shaft_inertia_kg_m2_per_m
-        return math.pi * STEEL_DENSITY_KG_M3 * self.nominal_diameter_m**4 / 32.0
-
-    def sort_key(self) -> tuple:
-        return (self.nominal_diameter_m, self.lead_m, self.price or math.inf, self.name)
-
-
-#: Steel, for a screw shaft's inertia where its catalog gives none (J = pi rho d^4 L / 32).
-STEEL_DENSITY_KG_M3 = 7.8e3
-
-
-class Gearhead(Part):
-    """A planetary gearhead (one ratio of a size)."""
-
-    ratio: Annotated[float, Field(gt=1.0)]
-    rated_output_torque_nm: Positive = Field(description="T2N")
-    max_output_torque_nm: Positive = Field(description="T2B, the maximum acceleration torque")
-    max_input_speed_rpm: Positive
-    rated_input_speed_rpm: Positive | None = Field(default=None, description="n1N, the thermal limit of the mean")
-    input_inertia_kg_m2: Positive = Field(description="J1, at the input")
-    efficiency: Fraction | None = None
-    backlash_arcmin: Positive | None = None
-
-    @model_validator(mode="after")
-    def _torques(self) -> Gearhead:
-        if self.max_output_torque_nm < self.rated_output_torque_nm:
-            raise ValueError(
-                f"max_output_torque_nm {self.max_output_torque_nm} is below rated_output_torque_nm "
-                f"{self.rated_output_torque_nm}"
-            )
-        return self
-
-    def sort_key(self) -> tuple:
-        return (self.rated_output_torque_nm, self.ratio, self.price or math.inf, self.name)

@@ -1,0 +1,100 @@
+"""What a check works on and what it answers: an axis's demand over one task, and a check's result.
+
+Utilisation is demand / capacity (1.0 = at the limit); margin = 1 - utilisation. Every check
+works on the samples of a task: integrals by the trapezoidal rule over the sample times.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class AxisDemand:
+    """What one axis asks of its motor over one task (motor side, SI)."""
+
+    t_s: np.ndarray
+    torque_nm: np.ndarray  # signed motor torque, friction by the sign rule where the motor moves
+    band_nm: np.ndarray  # friction band half-width where the drive is at rest (0 elsewhere)
+    speed_rad_s: np.ndarray
+    at_rest: np.ndarray  # bool: speed and acceleration zero
+    load_inertia_kg_m2: np.ndarray  # inertia the axis reflects to its motor shaft, other motors held
+    repeat: bool  # the task is a cycle repeated without end
+    hold_t_s: np.ndarray  # times of the task's rest states: rest samples, and the start and end poses held
+    hold_torque_nm: np.ndarray  # worst-end |torque| (friction band included) in those rest states
+
+    @property
+    def worst_torque_nm(self) -> np.ndarray:
+        """|torque| at the worst end of the friction band."""
+        return np.abs(self.torque_nm) + self.band_nm
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t_s[-1] - self.t_s[0])
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """One check's outcome; ``sample`` is where the utilisation peaks (None for a cycle integral)."""
+
+    check: str
+    utilisation: float
+    demand: float
+    capacity: float
+    unit: str
+    sample: int | None
+    detail: str
+    extra: dict[str, float] = field(default_factory=dict)  # further figures of the check (SI, named)
+    checked: bool = True  # False: a figure it needs is not published (or it does not apply); see detail
+    advisory: bool = False  # reported, never deciding (set from the check's declaration in the registry)
+
+    @property
+    def margin(self) -> float:
+        return 1.0 - self.utilisation
+
+    @property
+    def passed(self) -> bool:
+        """True when within its limit; a check that could not be made does not fail."""
+        return not self.checked or self.utilisation <= 1.0
+
+    @property
+    def status(self) -> str:
+        if self.checked:
+            return "passed" if self.passed else "failed"
+        return "not checked"
+
+
+def not_checked(check: str, reason: str) -> CheckResult:
+    """A check that cannot be made, saying why (e.g. "not published: the motor's k_t")."""
+    nan = float("nan")
+    return CheckResult(check, nan, nan, nan, "", None, f"not checked: {reason}", checked=False)
+
+
+def time_average(t_s: np.ndarray, values: np.ndarray) -> float:
+    """The mean of ``values`` over time (trapezoidal rule)."""
+    duration = float(t_s[-1] - t_s[0])
+    if duration <= 0.0:
+        return float(np.mean(values))
+    return float(np.trapezoid(values, t_s) / duration)
+
+
+def rms(t_s: np.ndarray, values: np.ndarray) -> float:
+    """The root mean square of ``values`` over time."""
+    return math.sqrt(time_average(t_s, np.asarray(values) ** 2))
+
+
+def scalar_ratio(demand: float, capacity: float) -> float:
+    """demand / capacity, infinite where a positive demand meets no capacity."""
+    return demand / capacity if capacity > 0 else (math.inf if demand > 0 else 0.0)
+
+
+def ratio(demand: np.ndarray, capacity: np.ndarray) -> np.ndarray:
+    """demand / capacity, infinite where a positive demand meets no capacity."""
+    demand = np.asarray(demand, dtype=float)
+    capacity = np.asarray(capacity, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.where(capacity > 0, demand / np.where(capacity > 0, capacity, 1.0), np.where(demand > 0, np.inf, 0.0))
+    return out

@@ -1,0 +1,76 @@
+"""The kinds of part a catalog holds and the checks each brings: the one table a new kind is added to.
+
+:data:`KINDS` gives, in report order, each catalog family (its TOML table), its part class and
+its checks; the catalog's schema, the check registry :data:`CHECKS` and the transmissions an
+axis may take all follow from it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..model import Model
+from . import electrical_checks, motor_checks
+from .parts import Amplifier, Gearhead, Motor, Part, Resistor, Screw, TransmissionPart
+from .parts import gearhead as gearhead_module
+from .parts import screw as screw_module
+from .registry import Check
+from .transmission import Transmission, model_transmission
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A catalog family: its table name, its part class and the checks that judge it."""
+
+    family: str
+    part: type[Part]
+    checks: tuple[Check, ...] = ()
+
+
+#: Every kind of part, in report order of their checks. The motor family is the one a catalog must have.
+KINDS = (
+    Kind("motor", Motor, motor_checks.CHECKS),
+    Kind("screw", Screw, screw_module.CHECKS),
+    Kind("gearhead", Gearhead, gearhead_module.CHECKS),
+    Kind("amplifier", Amplifier, electrical_checks.AMPLIFIER_CHECKS),
+    Kind("resistor", Resistor, electrical_checks.RESISTOR_CHECKS),
+)
+
+#: The check registry: every check once, in report order.
+CHECKS: dict[str, Check] = {check.name: check for kind in KINDS for check in kind.checks}
+
+#: The catalog families (TOML tables) and their part classes.
+FAMILIES: dict[str, type[Part]] = {kind.family: kind.part for kind in KINDS}
+
+#: The kinds of part that go between a motor and its axis.
+TRANSMISSION_KINDS: tuple[type[TransmissionPart], ...] = tuple(
+    kind.part for kind in KINDS if issubclass(kind.part, TransmissionPart)
+)
+
+
+def stage_groups(stage: str) -> list[list[Check]]:
+    """The checks of ``stage`` grouped by cost, the cheapest group first (the screening order)."""
+    costs = sorted({check.cost for check in CHECKS.values() if check.stage == stage})
+    return [[c for c in CHECKS.values() if c.stage == stage and c.cost == cost] for cost in costs]
+
+
+def transmission_kind(axis: int) -> type[TransmissionPart]:
+    """The kind of catalog part that drives ``axis``."""
+    return next(kind for kind in TRANSMISSION_KINDS if axis in kind.axes)
+
+
+def transmission_options(model: Model, catalog, axis: int) -> list[Transmission]:
+    """The catalog's parts the model allows on ``axis``, fitted; the model's own drive if the catalog
+    has no part of that kind."""
+    parts = catalog.family(transmission_kind(axis).family)
+    if not parts:
+        return [model_transmission(model, axis)]
+    return [part.fit(model, axis) for part in parts if part.allowed(model)]
+
+
+def report_order(names: dict[str, object]) -> dict[str, object]:
+    """``names`` (check name -> anything) in the registry's report order."""
+    return {name: names[name] for name in CHECKS if name in names}
+
+
+__all__ = ["CHECKS", "FAMILIES", "KINDS", "TRANSMISSION_KINDS", "Kind", "stage_groups", "transmission_options"]

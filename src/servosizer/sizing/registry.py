@@ -1,0 +1,86 @@
+"""A check declared once: its name, titles, the part family it is about, when it is made and its function.
+
+The selection, the summary, the report, the command line's table and the page read the checks
+from the one registry these declarations make (:data:`servosizer.sizing.kinds.CHECKS`). A
+check's function takes a :class:`CheckContext`, everything one drive train meets on one task.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, Literal
+
+from .check_result import AxisDemand, CheckResult, not_checked
+
+if TYPE_CHECKING:
+    from ..model.schema import Drives
+    from ..motion.task_motion import TaskMotion
+    from .parts import Amplifier, Motor, Resistor
+    from .response import AxisResponse
+    from .transmission import Transmission
+
+#: When a check is made: with the motor and its transmission (candidates are screened by these),
+#: or with the amplifier and braking resistor that complete the drive train.
+Stage = Literal["mechanical", "electrical"]
+
+
+@dataclass(frozen=True)
+class CheckContext:
+    """One drive train on one task: the parts, the axis's demand and response, the model's drive data."""
+
+    motor: Motor
+    transmission: Transmission
+    demand: AxisDemand
+    response: AxisResponse
+    drives: Drives
+    inertia_ratio_max: float
+    amplifier: Amplifier | None = None
+    resistor: Resistor | None = None
+    catalog_has_amplifiers: bool = False
+
+    @property
+    def task(self) -> TaskMotion:
+        return self.response.task
+
+    @property
+    def axis(self) -> int:
+        return self.transmission.axis
+
+    @cached_property
+    def figures(self) -> dict[str, Any]:
+        """Figures several checks of one part share, computed once per context (see the parts' checks)."""
+        return {}
+
+
+@dataclass(frozen=True)
+class Check:
+    """One check, declared once.
+
+    ``family`` names the part it judges (a catalog family: motor, screw, gearhead, amplifier,
+    resistor); where ``part`` is given, the check applies only when the axis's transmission is
+    that kind of part, and says why not otherwise. ``cost`` orders the screening of the
+    mechanical stage, cheapest first; checks of one cost are made together. An ``advisory`` check
+    is reported and never decides.
+    """
+
+    name: str
+    title: str
+    short: str
+    family: str
+    stage: Stage
+    cost: int
+    evaluate: Callable[[CheckContext], CheckResult]
+    part: type | None = None
+    advisory: bool = False
+
+    def run(self, context: CheckContext) -> CheckResult:
+        """The check's result on ``context``, marked advisory as declared."""
+        if self.part is not None and not isinstance(context.transmission.part, self.part):
+            return not_checked(self.name, self.part.absent_reason(context.axis))  # type: ignore[attr-defined]
+        result = self.evaluate(context)
+        return replace(result, advisory=True) if self.advisory else result
+
+
+__all__ = ["Check", "CheckContext", "Stage"]
