@@ -24,6 +24,17 @@ SIZE_FUNCTIONS = (
 )
 
 
+def assert_matches_schema(path: Path, schema: str) -> dict:
+    """The summary.json at ``path``, validated against the published schema ``docs/schema/<schema>``."""
+    import json
+
+    import jsonschema
+
+    data = json.loads(path.read_text())
+    jsonschema.validate(data, json.loads((ROOT / "docs" / "schema" / schema).read_text()))
+    return data
+
+
 @pytest.fixture(scope="session")
 def machine() -> Machine:
     return Machine.load()

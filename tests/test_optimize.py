@@ -21,7 +21,7 @@ from servosizer.studies.optimize.drive_design import AVAILABLE_LEADS_M, AVAILABL
 from servosizer.studies.optimize.motions import MOTION_COLUMNS
 from servosizer.studies.optimize.studies import design_study, timing_study
 
-from .conftest import ROOT
+from .conftest import ROOT, assert_matches_schema
 from .test_report import render_in_chromium
 
 #: The example catalog's motors the sizing chose for the reference line (the pinned figures' motors).
@@ -116,7 +116,7 @@ def test_optimize_command(tmp_path):
     out = tmp_path / "optimization"
     result = CliRunner().invoke(main, ["optimize", "--intervals", "30", "--out", str(out)])
     assert result.exit_code == 0, result.output
-    summary = json.loads((out / "summary.json").read_text())
+    summary = assert_matches_schema(out / "summary.json", "optimization-summary.json")
     timing = summary["timing"]
     assert timing["time_optimal"]["verified"] and timing["trapezoidal"]["verified"]
     assert timing["time_optimal_unlimited_jerk"]["duration_s"] < timing["trapezoidal"]["duration_s"]

@@ -8,6 +8,7 @@ import os
 import shutil
 import subprocess
 
+import jsonschema
 import numpy as np
 import pytest
 from click.testing import CliRunner
@@ -17,7 +18,7 @@ from servosizer.io.files import MARKER
 from servosizer.report.summary import SAMPLE_COLUMNS
 from servosizer.sizing.kinds import CHECKS
 
-from .conftest import ROOT
+from .conftest import ROOT, assert_matches_schema
 
 CHROMIUM_FLAGS = (
     "--headless",
@@ -47,6 +48,15 @@ def test_report_directory(report):
         assert any(name in line and record["motor"] in line for line in output.splitlines()), name
     assert "warning" not in output  # the reference task lies inside the ranges (beta 46.2 deg of +-50)
     assert all(task["warnings"] == [] for task in summary["tasks"])
+
+
+def test_summary_json_matches_its_schema(report):
+    out, _ = report
+    summary = assert_matches_schema(out / "summary.json", "sizing-summary.json")
+    broken = json.loads(json.dumps(summary))
+    broken["axes"]["M1"]["checks"]["trapezoidal"]["speed"]["utilisation"] = "high"
+    with pytest.raises(jsonschema.ValidationError):  # the schema does reject what it does not describe
+        jsonschema.validate(broken, json.loads((ROOT / "docs/schema/sizing-summary.json").read_text()))
 
 
 def test_summary_json(report, machine):

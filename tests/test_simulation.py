@@ -3,8 +3,6 @@ saturate, and ``servosizer simulate`` writes its report."""
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 from click.testing import CliRunner
@@ -18,7 +16,7 @@ from servosizer.sizing.demand import drive_for_motors
 from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, Reference, simulate
 
-from .conftest import ROOT
+from .conftest import ROOT, assert_matches_schema
 from .test_report import render_in_chromium
 
 #: The example catalog's motors the sizing chose for the reference line (the pinned figures' motors).
@@ -105,7 +103,7 @@ def test_simulate_command_writes_its_report(tmp_path):
     out = tmp_path / "simulation"
     result = CliRunner().invoke(main, ["simulate", "--out", str(out), "--controller", "computed-torque"])
     assert result.exit_code == 0, result.output
-    summary = json.loads((out / "summary.json").read_text())
+    summary = assert_matches_schema(out / "summary.json", "simulation-summary.json")
     assert [t["task"] for t in summary["tasks"]] == ["trapezoidal", "triangular"]
     for record in summary["tasks"]:
         # the default: the compiled engine, computed torque sampled at 1 kHz with one sample of delay

@@ -3,8 +3,6 @@ against single runs; ``servosizer simulate --batch``."""
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
@@ -19,7 +17,7 @@ from servosizer.studies.simulation.compiled import Case, Nominal, run_cases, sim
 from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.simulate import ControlSettings, IntegratorSettings, SimulationError, simulate
 
-from .conftest import ROOT
+from .conftest import ROOT, assert_matches_schema
 from .energy import energy_and_rate
 from .test_simulation import CHOSEN, motors_and_drive
 
@@ -253,7 +251,7 @@ def test_simulate_batch_writes_a_row_per_case_in_order(tmp_path):
         assert all(row[f"M{k}_peak_torque_nm"] > 0 for k in range(1, 7))
         assert all(row[f"M{k}_saturation_s"] >= 0 for k in range(1, 7))
     assert table[0]["tcp_error_peak_m"] > 4 * table[3]["tcp_error_peak_m"]  # PD: the error falls as 1/w^2
-    summary = json.loads((out / "summary.json").read_text())
+    summary = assert_matches_schema(out / "summary.json", "simulation-batch-summary.json")
     assert summary["cases"] == 4 and summary["failed_cases"] == []
     assert (out / "figures/batch.png").stat().st_size > 10_000
 

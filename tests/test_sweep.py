@@ -25,7 +25,7 @@ from servosizer.studies.sweep.summary import pareto_mask
 from servosizer.studies.sweep.variants import SweepError, load_sweep
 from servosizer.studies.workspace import OK, Primitive, evaluate_point, workspace_map
 
-from .conftest import ROOT, SIZE_FUNCTIONS
+from .conftest import ROOT, SIZE_FUNCTIONS, assert_matches_schema
 
 LEADS = ROOT / "tests/data/sweep-leads.toml"
 
@@ -202,6 +202,7 @@ def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     sweep = load_sweep(ROOT / "tests/data/sweep-simulation.toml")
     out = tmp_path / "out"
     run_sweep(sweep, out, workers=1)
+    assert_matches_schema(out / "summary.json", "sweep-summary.json")
     rows = pq.read_table(out / "results.parquet").to_pylist()
     assert len(rows) == 2 and all(r["feasible"] for r in rows), [r["reason"] for r in rows]
     assert not any(r["parametric"] for r in rows)

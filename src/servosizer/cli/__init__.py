@@ -27,6 +27,7 @@ COMMANDS = {
     "optimize": "studies:optimize",
     "sweep": "sweeps:sweep",
     "map": "sweeps:workspace_map_command",
+    "schema": "build:schema",
     "bench": "build:bench",
 }
 

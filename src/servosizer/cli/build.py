@@ -126,3 +126,34 @@ def bench(
     except ImportError as error:  # pragma: no cover - depends on the install
         fail(f"the benchmark needs SymPy and CasADi for its baselines: pip install 'servosizer[codegen]' ({error})")
     run_benchmark(load_machine(model_path, code_dir), samples, repeats, json_path, csv_rows, simulations)
+
+
+@click.command()
+@click.option(
+    "--out",
+    "out_dir",
+    default="docs/schema",
+    show_default=True,
+    type=click.Path(file_okay=False),
+    help="Directory of the published JSON Schemas.",
+)
+@click.option("--check", is_flag=True, help="Write nothing; exit 1 if a schema file is missing or stale.")
+def schema(out_dir: str, check: bool) -> None:
+    """Write the JSON Schema of every summary.json the commands write (sizing, simulation, batch,
+    optimisation, sweep), from their typed models; with --check, fail when the files are stale."""
+    from servosizer.io.files import write_text_atomically
+    from servosizer.io.summaries import SCHEMAS, schema_text
+
+    target = Path(out_dir)
+    stale = []
+    for name, model in SCHEMAS.items():
+        text = schema_text(model)
+        path = target / name
+        if check:
+            if not path.is_file() or path.read_text() != text:
+                stale.append(name)
+        else:
+            write_text_atomically(path, text)
+    if stale:
+        fail(f"{target}: {', '.join(stale)} missing or stale; run: servosizer schema --out {shlex.quote(str(target))}")
+    click.echo(f"{target}: {len(SCHEMAS)} schemas " + ("up to date" if check else "written"))

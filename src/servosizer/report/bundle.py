@@ -7,10 +7,10 @@ report untouched and no partial one.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from servosizer.io.summaries import BatchSummary, OptimizationSummary, SimulationSummary, summary_json, summary_record
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.runtime import DriveParameters, Machine
 from servosizer.sizing.selection import Sizing
@@ -48,7 +48,7 @@ def report_files(
             pictures[f"history_{index}"] = lambda index=index: figures.time_history_figure(sizing, index)
         files |= {f"figures/{name}.png": data for name, data in _render_figures(pictures, on_figure).items()}
     files["report.html"] = render_report(sizing, summary, figure_data).encode()
-    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode()
+    files["summary.json"] = summary_json(summary)
     files["samples.csv"] = samples_csv(sizing).encode()
     return files, summary
 
@@ -85,10 +85,10 @@ def simulation_files(
         pictures[f"torques_{index}"] = lambda r=result: torque_figure(r)
     figures_png = _render_figures(pictures, on_figure)
     summary = simulation_summary(results, machine, sources)
-    summary["drive"] = drive_record(drive)
+    summary = summary_record(SimulationSummary.model_validate(summary | {"drive": drive_record(drive)}))
     files = {f"figures/{name}.png": data for name, data in figures_png.items()}
     files["report.html"] = render("simulation.html.j2", figures_png, summary=summary).encode()
-    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode()
+    files["summary.json"] = summary_json(summary)
     files["samples.csv"] = simulation_csv(results).encode()
     return files, summary
 
@@ -110,7 +110,7 @@ def batch_files(
     failed = [r for r in table.rows if r["failed"]]
     finite = [r for r in table.rows if not r["failed"]]
     best = sorted(finite, key=lambda r: r["tcp_error_peak_m"])[:10]
-    summary = {
+    record = {
         "servosizer_version": __version__,
         "model": model_record(machine, sources["model"]),
         "task_file": sources["tasks"],
@@ -126,12 +126,13 @@ def batch_files(
             {k: r[k] for k in ("case", "controller", "bandwidth_hz", "damping", "tcp_error_peak_m")} for r in best
         ],
     }
+    summary = summary_record(BatchSummary.model_validate(record))
     buffer = pa.BufferOutputStream()
     pq.write_table(pa.Table.from_pylist(table.rows), buffer)
     files = {
         "batch.parquet": buffer.getvalue().to_pybytes(),
         "figures/batch.png": figures_png["batch"],
-        "summary.json": (json.dumps(summary, indent=2, allow_nan=False) + "\n").encode(),
+        "summary.json": summary_json(summary),
     }
     files["report.html"] = render("simulation_batch.html.j2", figures_png, summary=summary, best=best).encode()
     return files, summary
@@ -158,7 +159,7 @@ def optimization_files(
         pictures["geometry"] = lambda: geometry_figure(geometry)
     figures_png = _render_figures(pictures, None)
     motions, motion_record = motion_files(timing) if timing is not None else ({}, None)
-    summary = {
+    record = {
         "servosizer_version": __version__,
         "model": model_record(machine, sources["model"]),
         "task_file": sources["tasks"],
@@ -169,20 +170,10 @@ def optimization_files(
         "motions": motion_record,
         "geometry": geometry.record() if geometry is not None else None,
     }
+    summary = summary_record(OptimizationSummary.model_validate(record))
     files = {f"figures/{name}.png": data for name, data in figures_png.items()} | motions
     if geometry is not None:
         files["model.toml"] = geometry.model_text.encode()
     files["report.html"] = render("optimization.html.j2", figures_png, summary=summary).encode()
-    files["summary.json"] = (json.dumps(summary, indent=2, allow_nan=False, default=_plain) + "\n").encode()
+    files["summary.json"] = summary_json(summary)
     return files, summary
-
-
-def _plain(value: Any) -> Any:
-    """numpy scalars and arrays as JSON numbers and lists."""
-    import numpy as np
-
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")

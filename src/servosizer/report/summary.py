@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from servosizer import __version__
+from servosizer.io.summaries import SizingSummary, summary_record
 from servosizer.io.tables import csv_text
 from servosizer.model.names import Q_NAMES
 from servosizer.runtime import DriveParameters, Machine
@@ -120,7 +121,12 @@ def drive_record(drive: DriveParameters) -> dict[str, Any]:
 
 
 def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str, Any]:
-    """Everything a script needs from a sizing run (SI units, names carry them)."""
+    """The sizing summary as plain JSON data (:func:`sizing_summary`)."""
+    return summary_record(sizing_summary(sizing, machine, sources))
+
+
+def sizing_summary(sizing: Sizing, machine: Machine, sources: Sources) -> SizingSummary:
+    """Everything a script needs from a sizing run (SI units, names carry them), validated as it is built."""
     axes: dict[str, Any] = {}
     for axis, selection in enumerate(sizing.selections):
         chosen, runner_up = selection.chosen, selection.runner_up
@@ -171,37 +177,39 @@ def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str
         ]
         record["combinations"] = selection.options_count
         axes[selection.axis] = record
-    return {
-        "servosizer_version": __version__,
-        "complete": sizing.complete,
-        "model": model_record(machine, sources.model),
-        "catalog": {"name": sizing.catalog.name, "source": sources.catalog, **sizing.catalog.counts()},
-        "tasks": [
-            {
-                "name": d.task.name,
-                "source": sources.tasks,
-                "duration_s": d.task.duration_s,
-                "samples": int(d.task.t.size),
-                "repeat": d.task.repeat,
-                "required_life_h": d.task.required_life_h,
-                "warnings": d.task.warnings,
-            }
-            for d in sizing.dynamics
-        ],
-        "options": {
-            "inertia_ratio_max": sizing.options.inertia_ratio_max,
-            "friction_speed_scale_rad_s": sizing.options.friction.speed_scale_rad_s,
-            "losses": sizing.options.losses,
-        },
-        "loss_model": LOSS_MODELS[sizing.options.losses],
-        "curve_rule": CURVE_RULE,
-        "total_rated_power_w": sum(s.chosen.motor.rated_power_w for s in sizing.selections if s.chosen is not None),
-        "drive": drive_record(sizing.drive),
-        "iterations": [list(choice) for choice in sizing.history],
-        "checks": {name: check.title for name, check in CHECKS.items()},
-        "not_checked": list(NOT_CHECKED),
-        "axes": axes,
-    }
+    return SizingSummary.model_validate(
+        {
+            "servosizer_version": __version__,
+            "complete": sizing.complete,
+            "model": model_record(machine, sources.model),
+            "catalog": {"name": sizing.catalog.name, "source": sources.catalog, **sizing.catalog.counts()},
+            "tasks": [
+                {
+                    "name": d.task.name,
+                    "source": sources.tasks,
+                    "duration_s": d.task.duration_s,
+                    "samples": int(d.task.t.size),
+                    "repeat": d.task.repeat,
+                    "required_life_h": d.task.required_life_h,
+                    "warnings": d.task.warnings,
+                }
+                for d in sizing.dynamics
+            ],
+            "options": {
+                "inertia_ratio_max": sizing.options.inertia_ratio_max,
+                "friction_speed_scale_rad_s": sizing.options.friction.speed_scale_rad_s,
+                "losses": sizing.options.losses,
+            },
+            "loss_model": LOSS_MODELS[sizing.options.losses],
+            "curve_rule": CURVE_RULE,
+            "total_rated_power_w": sum(s.chosen.motor.rated_power_w for s in sizing.selections if s.chosen is not None),
+            "drive": drive_record(sizing.drive),
+            "iterations": [list(choice) for choice in sizing.history],
+            "checks": {name: check.title for name, check in CHECKS.items()},
+            "not_checked": list(NOT_CHECKED),
+            "axes": axes,
+        }
+    )
 
 
 SAMPLE_COLUMNS = (

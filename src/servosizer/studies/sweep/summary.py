@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 import pyarrow as pa
 
-from servosizer.io.files import write_text_atomically
+from servosizer.io.files import write_bytes_atomically
+from servosizer.io.summaries import SweepSummary, summary_json, summary_record
 
 
 def pareto_mask(cost: np.ndarray, time_s: np.ndarray, rtol: float = 1e-9) -> np.ndarray:
@@ -42,8 +43,9 @@ def write_summary(out: Path, table: pa.Table, run: dict[str, Any], sweep_name: s
         "time_s": timings,
         "best_power": min(feasible, key=lambda r: r["total_rated_power_w"])["variant"] if feasible else None,
     }
-    write_text_atomically(out / "summary.json", json.dumps(summary, indent=2, allow_nan=False, default=str) + "\n")
-    return summary
+    record = SweepSummary.model_validate(summary)
+    write_bytes_atomically(out / "summary.json", summary_json(record))
+    return summary_record(record)
 
 
 def read_results(out: Path) -> pa.Table:

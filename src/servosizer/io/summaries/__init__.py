@@ -1,0 +1,68 @@
+"""The results the commands write as summary.json, as typed models with a published JSON Schema.
+
+Every summary is built as one of these models and written by :func:`summary_json`, the one
+JSON writer; ``docs/schema/`` holds their schemas (``servosizer schema`` writes them, and
+``servosizer schema --check`` fails when they are stale).
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from pydantic import BaseModel
+
+from .common import DriveRecord, ModelRecord, PartRecord, SourceRecord
+from .sizing import AxisRecord, CheckRecord, DrivetrainRecord, SizingSummary
+from .studies import BatchSummary, OptimizationSummary, SimulationSummary, SweepSummary
+
+#: The published schemas: file name in docs/schema/ -> model.
+SCHEMAS: dict[str, type[BaseModel]] = {
+    "sizing-summary.json": SizingSummary,
+    "simulation-summary.json": SimulationSummary,
+    "simulation-batch-summary.json": BatchSummary,
+    "optimization-summary.json": OptimizationSummary,
+    "sweep-summary.json": SweepSummary,
+}
+
+
+def _plain(value: Any) -> Any:
+    """numpy scalars and arrays as JSON numbers and lists; anything else JSON lacks as its text."""
+    tolist = getattr(value, "tolist", None)
+    return tolist() if callable(tolist) else str(value)
+
+
+def summary_record(summary: BaseModel) -> dict[str, Any]:
+    """The summary as plain JSON data: the keys that were set (a key absent by design stays absent)."""
+    return json.loads(json.dumps(summary.model_dump(exclude_unset=True), allow_nan=False, default=_plain))
+
+
+def summary_json(summary: BaseModel | dict[str, Any]) -> bytes:
+    """summary.json's bytes: indented, no NaN (an unbounded figure is null), newline-terminated."""
+    data = summary.model_dump(exclude_unset=True) if isinstance(summary, BaseModel) else summary
+    return (json.dumps(data, indent=2, allow_nan=False, default=_plain) + "\n").encode()
+
+
+def schema_text(model: type[BaseModel]) -> str:
+    """A model's JSON Schema as the committed file has it."""
+    return json.dumps(model.model_json_schema(mode="serialization"), indent=2, sort_keys=True) + "\n"
+
+
+__all__ = [
+    "SCHEMAS",
+    "AxisRecord",
+    "BatchSummary",
+    "CheckRecord",
+    "DriveRecord",
+    "DrivetrainRecord",
+    "ModelRecord",
+    "OptimizationSummary",
+    "PartRecord",
+    "SimulationSummary",
+    "SizingSummary",
+    "SourceRecord",
+    "SweepSummary",
+    "schema_text",
+    "summary_json",
+    "summary_record",
+]
