@@ -11,9 +11,9 @@ from rich.progress import BarColumn, TextColumn, TimeElapsedColumn
 from rich.table import Table as RichTable
 
 from servosizer.report.bundle import report_files
+from servosizer.report.rows import selection_rows
 from servosizer.report.summary import Sources
 from servosizer.runtime import Friction
-from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import SizingOptions, select_motors
 
 from .common import Study, run_study
@@ -101,7 +101,8 @@ def size(
 
 
 def print_selection(console: Console, summary: dict) -> None:
-    """The selection table of a sizing summary, its warnings and its braking-resistor advice."""
+    """The selection table of a sizing summary (:func:`~servosizer.report.rows.selection_rows`), its
+    warnings and its braking-resistor advice."""
     for task in summary["tasks"]:
         for warning in task["warnings"]:
             console.print(f"[bold yellow]warning[/] ({task['name']}): {warning}")
@@ -112,26 +113,13 @@ def print_selection(console: Console, summary: dict) -> None:
     checks = RichTable(title="deciding checks", title_justify="left")
     for column in ("axis", "binding check", "task", "util.", "next motor"):
         checks.add_column(column, justify="right" if column in ("axis", "util.") else "left")
-    for axis, record in summary["axes"].items():
-        binding, train = record["binding"], record["drivetrain"]
-        if train is None:
-            parts.add_row(axis, "[red]none passes[/]", "-", "-", "-")
+    for row in selection_rows(summary):
+        if row.motor is None:
+            parts.add_row(row.axis, "[red]none passes[/]", "-", "-", "-")
             continue
-        transmission = train.get("screw") or train.get("gearhead") or {"name": "model's drive"}
-        parts.add_row(
-            axis,
-            train["motor"]["name"],
-            transmission["name"],
-            train["amplifier"]["name"] if train["amplifier"] else "-",
-            train["resistor"]["name"] if train["resistor"] else "-",
-        )
-        checks.add_row(
-            axis,
-            CHECKS[binding["check"]].short,
-            binding["task"],
-            f"{100 * binding['utilisation']:.0f} %" if binding["utilisation"] is not None else "-",
-            record["runner_up"] or "-",
-        )
+        parts.add_row(row.axis, row.motor, row.transmission or "-", row.amplifier or "-", row.resistor or "-")
+        utilisation = f"{100 * row.utilisation:.0f} %" if row.utilisation is not None else "-"
+        checks.add_row(row.axis, row.binding_short or "-", row.binding_task or "-", utilisation, row.runner_up or "-")
     console.print(parts)
     console.print(checks)
     console.print(
@@ -139,8 +127,8 @@ def print_selection(console: Console, summary: dict) -> None:
         "checks not made for want of published figures are listed in summary.json (not_checked) and the report"
     )
     for axis, record in summary["axes"].items():
-        for task, checks in (record.get("checks") or {}).items():
-            regeneration = checks["regeneration"]
+        for task, results in (record.get("checks") or {}).items():
+            regeneration = results["regeneration"]
             if regeneration["status"] == "failed" and not (record["drivetrain"] or {}).get("resistor"):
                 console.print(
                     f"[yellow]advice[/]: {axis}: regenerated {regeneration['demand']:.1f} J in {task} (amplifier "

@@ -13,10 +13,11 @@ from typing import TYPE_CHECKING, Any
 from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
 
 from servosizer.model.names import MOTOR_NAMES
-from servosizer.sizing.kinds import CHECKS
+from servosizer.sizing.kinds import CHECKS, TRANSMISSION_KINDS
 from servosizer.sizing.selection import Candidate, Sizing
 
 from .plot_data import check_labels
+from .rows import selection_rows
 from .summary import worst_checks
 
 if TYPE_CHECKING:
@@ -103,6 +104,8 @@ def render_report(sizing: Sizing, summary: dict[str, Any], figure_data: dict[str
         summary=summary,
         **check_labels(),
         checks=list(CHECKS),
+        selection=selection_rows(summary),
+        part_keys=["motor", *(kind.family for kind in TRANSMISSION_KINDS), "amplifier", "resistor"],
         axes=MOTOR_NAMES,
         candidates=candidate_rows(sizing),
         catalog_description=sizing.catalog.description,

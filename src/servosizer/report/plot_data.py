@@ -16,6 +16,7 @@ from servosizer.sizing.envelope import RPM
 from servosizer.sizing.kinds import CHECKS
 from servosizer.sizing.selection import Sizing
 
+from .rows import selection_rows
 from .skeleton import skeletons
 from .summary import worst_checks
 
@@ -118,7 +119,13 @@ def plot_data(sizing: Sizing, record: dict[str, Any], histories: bool = True) ->
             entry["max_speed_rad_s"] = chosen.motor.max_speed_rad_s
         entry["curves"] = curves
         axes.append(entry)
-    return {"tasks": tasks, "axes": axes, "checks": list(CHECKS), **check_labels()}
+    return {
+        "tasks": tasks,
+        "axes": axes,
+        "checks": list(CHECKS),
+        **check_labels(),
+        "selection": [row.model_dump() for row in selection_rows(record)],
+    }
 
 
 def _plot_samples(count: int) -> np.ndarray:

@@ -272,7 +272,7 @@ function finish() {
 function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
-  drawSelection(data.summary);
+  drawSelection(data.plot.selection);
   drawPlots(data.plot);
   drawChecks(data.plot, data.summary);
   if (state.frames) setTimeout(() => { if (state.last === data) showFrame(); }, 0); // the marker on the new diagrams
@@ -327,17 +327,16 @@ async function download(kind) {
   link.remove();
 }
 
-function drawSelection(summary) {
+// The rows are the server's (report.rows.selection_rows), as the command line and report.html print them.
+function drawSelection(rows) {
   const table = element("table", { id: "selection-table" });
   const head = element("tr");
   for (const title of ["axis", "motor", "screw / gearhead", "amplifier", "resistor", "binding check", "utilisation"]) head.append(element("th", { class: "text" }, title));
   table.append(head);
-  for (const [axis, record] of Object.entries(summary.axes)) {
-    const row = element("tr", { "data-axis": axis });
-    const train = record.drivetrain;
-    const transmission = train ? (train.screw || train.gearhead || { name: "model's drive" }).name : "-";
-    const cells = [axis, record.motor || "none passes", transmission, train && train.amplifier ? train.amplifier.name : "-", train && train.resistor ? train.resistor.name : "-",
-      record.binding ? `${record.binding.check} (${record.binding.task})` : "-", record.binding && record.binding.utilisation !== null ? `${(100 * record.binding.utilisation).toFixed(1)} %` : "-"];
+  for (const r of rows) {
+    const row = element("tr", { "data-axis": r.axis });
+    const cells = [r.axis, r.motor || "none passes", r.transmission || "-", r.amplifier || "-", r.resistor || "-",
+      r.binding_check ? `${r.binding_check} (${r.binding_task})` : "-", r.utilisation !== null && r.binding_check ? `${(100 * r.utilisation).toFixed(1)} %` : "-"];
     for (const cell of cells) row.append(element("td", { class: "text" }, cell));
     table.append(row);
   }
