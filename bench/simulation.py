@@ -15,7 +15,7 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DynamicsOptions, Friction, Machine
 from servosizer.runtime.closed_loop import kernel_ns
 from servosizer.sizing.catalog import load_catalog
-from servosizer.sizing.selection import select_motors
+from servosizer.sizing.selection import select_drivetrains
 from servosizer.studies.simulation.compiled import Case, Nominal, run_cases
 from servosizer.studies.simulation.controllers import Gains
 from servosizer.studies.simulation.simulate import ControlSettings, simulate
@@ -38,7 +38,7 @@ def simulation_benchmark(machine: Machine, console: Console, batch: int = 10_000
     console.print("simulation engines: choosing the motors …")
     tasks = task_motions(machine, load_tasks())
     task = tasks[0]
-    sizing = select_motors(machine, tasks, load_catalog())
+    sizing = select_drivetrains(machine, tasks, load_catalog())
     motors = [s.chosen.motor for s in sizing.selections]
     drive = sizing.drive
     # This VM's speed drifts by tens of percent over minutes: each floor is timed right before and

@@ -25,7 +25,7 @@ from servosizer.sizing.parts.screw import (
     screw_checks,
 )
 from servosizer.sizing.response import through_torque_nm
-from servosizer.sizing.selection import SizingOptions, exhaustive_selection, select_motors
+from servosizer.sizing.selection import SizingOptions, exhaustive_selection, select_drivetrains
 
 from .conftest import ROOT
 
@@ -231,7 +231,7 @@ def catalog():
 
 @pytest.fixture(scope="module")
 def sizing(machine, tasks, catalog):
-    return select_motors(machine, tasks, catalog)
+    return select_drivetrains(machine, tasks, catalog)
 
 
 def test_the_shipped_catalog_is_real_and_sourced(catalog):
@@ -318,7 +318,7 @@ def test_a_screw_too_thin_for_buckling_is_rejected(machine, tasks, catalog_data)
     # the motors reach the screw's checks at all
     options = SizingOptions(inertia_ratio_max=1000.0)
     catalog = parse_catalog(_with(catalog_data, "screw", [thin]), "thin.toml")
-    sizing = select_motors(machine, tasks, catalog, options)
+    sizing = select_drivetrains(machine, tasks, catalog, options)
     for selection in sizing.selections[:3]:
         assert selection.chosen is None
         # every motor whose own checks pass is rejected for the screw's buckling, and for nothing else
@@ -338,7 +338,7 @@ def test_a_gearhead_too_small_is_rejected(machine, tasks, catalog_data):
         max_input_speed_rpm=20000,
         input_inertia_kg_m2=0.01e-4,
     )
-    sizing = select_motors(machine, tasks, parse_catalog(_with(catalog_data, "gearhead", [small]), "small.toml"))
+    sizing = select_drivetrains(machine, tasks, parse_catalog(_with(catalog_data, "gearhead", [small]), "small.toml"))
     for selection in sizing.selections[3:5]:  # theta4 and theta5 carry the wrist's moments
         assert selection.chosen is None
         reached = [c for c in selection.candidates if "gearhead_torque" in c.checks["trapezoidal"]]
@@ -353,7 +353,8 @@ def test_an_amplifier_too_small_is_rejected(machine, tasks, catalog_data, sizing
     chosen = sizing.selections[5].chosen.drivetrain
     weak = dict(name="WEAK-AMP", source=SOURCE, motors=[chosen.motor.name], peak_current_a=0.1, absorbable_energy_j=50)
     others = [a for a in catalog_data["amplifier"] if chosen.motor.name not in a["motors"]]
-    resized = select_motors(machine, tasks, parse_catalog(_with(catalog_data, "amplifier", [*others, weak]), "a.toml"))
+    weakened = parse_catalog(_with(catalog_data, "amplifier", [*others, weak]), "a.toml")
+    resized = select_drivetrains(machine, tasks, weakened)
     selection = resized.selections[5]
     assert selection.chosen.motor.name != chosen.motor.name
     rejected = [c for c in selection.candidates if c.motor.name == chosen.motor.name and not c.screened]
@@ -364,8 +365,8 @@ def test_an_amplifier_too_small_is_rejected(machine, tasks, catalog_data, sizing
 def test_efficiency_losses_only_take_power(machine, tasks, catalog):
     """With --losses efficiency, the motor torque differs from the lossless one by the power the part loses:
     (M_eff - M) w >= 0 at every sample, and M_eff = M + through (1/eta - 1) where the motor drives."""
-    lossless = select_motors(machine, tasks, catalog)
-    lossy = select_motors(machine, tasks, catalog, SizingOptions(losses="efficiency"))
+    lossless = select_drivetrains(machine, tasks, catalog)
+    lossy = select_drivetrains(machine, tasks, catalog, SizingOptions(losses="efficiency"))
     axis = 4  # a wrist axis: its gearhead publishes eta = 0.97
     train = lossy.selections[axis].chosen.drivetrain
     eta = train.transmission.part.efficiency

@@ -14,7 +14,7 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions
 from servosizer.sizing.catalog import load_catalog, parse_catalog
 from servosizer.sizing.demand import transmission_inertia
-from servosizer.sizing.selection import SizingOptions, select_motors
+from servosizer.sizing.selection import SizingOptions, select_drivetrains
 from servosizer.sizing.transmission import model_transmission
 
 from .conftest import ROOT
@@ -30,13 +30,13 @@ EXAMPLE = ROOT / "src/servosizer/data/motors-representative.toml"
 
 @pytest.fixture(scope="module")
 def sizing(machine, tasks):
-    return select_motors(machine, tasks, load_catalog())
+    return select_drivetrains(machine, tasks, load_catalog())
 
 
 @pytest.fixture(scope="module")
 def motors_only(machine, tasks):
     """The example catalog has motors alone: every axis keeps the model's own drive."""
-    return select_motors(machine, tasks, load_catalog(EXAMPLE))
+    return select_drivetrains(machine, tasks, load_catalog(EXAMPLE))
 
 
 def test_every_axis_gets_the_smallest_drive_train_that_passes(sizing):
@@ -144,7 +144,7 @@ def test_a_motor_that_fails_a_named_check_is_rejected(machine, tasks, motors_onl
                 np.interp(motor["rated_speed_rpm"], *np.array(motor["continuous_curve_rpm_nm"]).T)
             )
     catalog = parse_catalog(data, "slow.toml")
-    resized = select_motors(machine, tasks, catalog)
+    resized = select_drivetrains(machine, tasks, catalog)
     selection = resized.selections[1]
     assert selection.chosen.motor.name != chosen.name
     slow = next(c for c in selection.candidates if c.motor.name == chosen.name)
@@ -154,7 +154,7 @@ def test_a_motor_that_fails_a_named_check_is_rejected(machine, tasks, motors_onl
 def test_nothing_passes_is_reported(machine, tasks):
     data = tomllib.loads((ROOT / "src/servosizer/data/motors-representative.toml").read_text())
     data["motor"] = data["motor"][:2]  # 50 and 100 W only
-    sizing = select_motors(machine, tasks, parse_catalog(data, "tiny.toml"))
+    sizing = select_drivetrains(machine, tasks, parse_catalog(data, "tiny.toml"))
     assert not sizing.complete
     assert sizing.selections[0].chosen is None
     assert sizing.selections[0].candidates[-1].failures
@@ -240,16 +240,16 @@ def test_pinned_parts_are_kept_and_a_whole_pin_settles_at_once(machine, tasks, s
 
     chosen = {k: s.chosen.drivetrain for k, s in enumerate(sizing.selections)}
     whole = {k: Pin(t.motor.name, t.transmission.name) for k, t in chosen.items()}
-    pinned = select_motors(machine, tasks, load_catalog(), pinned=whole)
+    pinned = select_drivetrains(machine, tasks, load_catalog(), pinned=whole)
     assert len(pinned.history) == 1  # fitted from the start: one evaluation confirms it
     assert [s.chosen.drivetrain.names() for s in pinned.selections] == [t.names() for t in chosen.values()]
     assert pinned.drive == sizing.drive
     for a, b in zip(pinned.selections, sizing.selections, strict=True):
         assert a.chosen.binding[1].utilisation == pytest.approx(b.chosen.binding[1].utilisation, rel=1e-12)
     # a bigger motor pinned on M6 alone: kept, the rest chosen around it
-    bigger = select_motors(machine, tasks, load_catalog(), pinned={5: Pin(motor="SGM7J-04A")})
+    bigger = select_drivetrains(machine, tasks, load_catalog(), pinned={5: Pin(motor="SGM7J-04A")})
     assert bigger.selections[5].chosen.motor.name == "SGM7J-04A"
     with pytest.raises(SizingError, match="M2: no motor 'NOPE'"):
-        select_motors(machine, tasks, load_catalog(), pinned={1: Pin(motor="NOPE")})
+        select_drivetrains(machine, tasks, load_catalog(), pinned={1: Pin(motor="NOPE")})
     with pytest.raises(SizingError, match="M4: 'HIWIN R15-05K4-FSCDIN' is not a transmission"):
-        select_motors(machine, tasks, load_catalog(), pinned={3: Pin(transmission="HIWIN R15-05K4-FSCDIN")})
+        select_drivetrains(machine, tasks, load_catalog(), pinned={3: Pin(transmission="HIWIN R15-05K4-FSCDIN")})

@@ -121,7 +121,7 @@ def test_a_variant_on_the_parametric_code_sizes_as_its_compiled_code(tmp_path):
     from servosizer.motion.task_motion import task_motions
     from servosizer.runtime import Machine
     from servosizer.sizing.catalog import load_catalog
-    from servosizer.sizing.selection import select_motors
+    from servosizer.sizing.selection import select_drivetrains
     from servosizer.studies.sweep.evaluate import machine_for
 
     spec = tmp_path / "pivot.toml"
@@ -132,7 +132,7 @@ def test_a_variant_on_the_parametric_code_sizes_as_its_compiled_code(tmp_path):
     sizings = []
     for machine in (Machine(model, load_library(model, code)), machine_for(model)):
         tasks = task_motions(machine, load_tasks(None))
-        sizings.append(select_motors(machine, tasks, load_catalog(None)))
+        sizings.append(select_drivetrains(machine, tasks, load_catalog(None)))
     assert machine_for(model).parametric
     baked, parametric = sizings
     for a, b in zip(baked.selections, parametric.selections, strict=True):
@@ -192,7 +192,7 @@ def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     from servosizer.motion.task_motion import task_motions
     from servosizer.runtime import Friction
     from servosizer.sizing.catalog import load_catalog
-    from servosizer.sizing.selection import select_motors
+    from servosizer.sizing.selection import select_drivetrains
     from servosizer.studies.simulation.batch import run_batch
     from servosizer.studies.simulation.common import ControlSettings
     from servosizer.studies.simulation.compiled import Case, Nominal
@@ -214,7 +214,7 @@ def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     machine = machine_for(parse_model(variant.model_data, "variant"))
     tasks = task_motions(machine, load_tasks(sweep.tasks_path))
     catalog = load_catalog()
-    sizing = select_motors(machine, tasks, catalog)
+    sizing = select_drivetrains(machine, tasks, catalog)
     motors = [s.chosen.motor for s in sizing.selections]
     nominal = Nominal("pd-ff", Gains(15.0, 1.0), motors, sizing.drive, Friction.smooth(0.5))
     direct = run_batch(machine, tasks, nominal, [Case()], ControlSettings(), {m.name: m for m in catalog.motors})

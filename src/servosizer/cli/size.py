@@ -14,7 +14,7 @@ from servosizer.report.bundle import report_files
 from servosizer.report.rows import selection_rows
 from servosizer.report.summary import Sources
 from servosizer.runtime import Friction
-from servosizer.sizing.selection import SizingOptions, select_motors
+from servosizer.sizing.selection import SizingOptions, select_drivetrains
 
 from .common import Study, run_study
 from .options import (
@@ -75,7 +75,7 @@ def size(
 
     def body(study: Study) -> tuple[dict[str, bytes], dict[str, Any]]:
         study.say("selecting drive trains (iteration 1)")
-        sizing = select_motors(
+        sizing = select_drivetrains(
             study.machine,
             study.tasks,
             study.catalog,

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
-from servosizer.io.summaries import BatchSummary, OptimizationSummary, SimulationSummary, summary_json, summary_record
+from servosizer.io.summaries import BatchSummary, OptimizationSummary, summary_json, summary_record
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.runtime import DriveParameters, Machine
 from servosizer.sizing.selection import Sizing
@@ -84,8 +84,7 @@ def simulation_files(
         pictures[f"tracking_{index}"] = lambda r=result: tracking_figure(r)
         pictures[f"torques_{index}"] = lambda r=result: torque_figure(r)
     figures_png = _render_figures(pictures, on_figure)
-    summary = simulation_summary(results, machine, sources)
-    summary = summary_record(SimulationSummary.model_validate(summary | {"drive": drive_record(drive)}))
+    summary = summary_record(simulation_summary(results, machine, sources, drive))
     files = {f"figures/{name}.png": data for name, data in figures_png.items()}
     files["report.html"] = render("simulation.html.j2", figures_png, summary=summary).encode()
     files["summary.json"] = summary_json(summary)

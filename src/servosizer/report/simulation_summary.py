@@ -7,13 +7,14 @@ from typing import Any
 import numpy as np
 
 from servosizer import __version__
+from servosizer.io.summaries import SimulationSummary
 from servosizer.io.tables import csv_text
 from servosizer.model.names import Q_NAMES
-from servosizer.runtime import Machine
+from servosizer.runtime import DriveParameters, Machine
 from servosizer.sizing.check_result import rms
 from servosizer.studies.simulation.simulate import SimulationResult
 
-from .summary import model_record
+from .summary import drive_record, model_record
 
 
 def simulation_record(result: SimulationResult) -> dict[str, Any]:
@@ -48,15 +49,21 @@ def simulation_record(result: SimulationResult) -> dict[str, Any]:
     }
 
 
-def simulation_summary(results: list[SimulationResult], machine: Machine, sources: dict[str, str]) -> dict[str, Any]:
-    return {
-        "servosizer_version": __version__,
-        "model": model_record(machine, sources["model"]),
-        "task_file": sources["tasks"],
-        "motors_from": sources["motors"],
-        "controller": results[0].controller,
-        "tasks": [simulation_record(r) for r in results],
-    }
+def simulation_summary(
+    results: list[SimulationResult], machine: Machine, sources: dict[str, str], drive: DriveParameters
+) -> SimulationSummary:
+    """A simulation's summary.json: per task the tracking errors and each motor's torques and saturation."""
+    return SimulationSummary.model_validate(
+        {
+            "servosizer_version": __version__,
+            "model": model_record(machine, sources["model"]),
+            "task_file": sources["tasks"],
+            "motors_from": sources["motors"],
+            "controller": results[0].controller,
+            "tasks": [simulation_record(r) for r in results],
+            "drive": drive_record(drive),
+        }
+    )
 
 
 SIMULATION_COLUMNS = (

@@ -387,7 +387,7 @@ def _pinned_drive(
     return drive
 
 
-def select_motors(
+def select_drivetrains(
     machine: Machine,
     tasks: list[TaskMotion],
     catalog: Catalog,
@@ -481,7 +481,7 @@ def study_motors(
     """
     base = DriveParameters.from_model(machine.model)
     if names is None:
-        sizing = select_motors(machine, tasks, catalog)
+        sizing = select_drivetrains(machine, tasks, catalog)
         if not sizing.complete:
             raise SizingError("no catalog drive train passes on some axis; name the six motors", field="motors")
         motors = [s.chosen.motor for s in sizing.selections]  # type: ignore[union-attr]

@@ -22,7 +22,7 @@ from servosizer.runtime import Machine
 from servosizer.runtime.library import ModelLibrary, load_library
 from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
 from servosizer.sizing.kinds import transmission_options
-from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_motors
+from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_drivetrains
 
 #: What a bad request raises: answered 422 with the message and its location.
 INPUT_ERRORS = (InputError,)
@@ -77,7 +77,7 @@ def size(
     catalog = parse_catalog(documents.catalog, documents.sources.catalog)
     task_file = parse_tasks(documents.task, documents.sources.tasks)
     tasks = task_motions(machine, task_file, MAX_REQUEST_SAMPLES)
-    return select_motors(machine, tasks, catalog, options, pinned=pinned), machine
+    return select_drivetrains(machine, tasks, catalog, options, pinned=pinned), machine
 
 
 def task_frames(documents: Documents) -> list[dict[str, Any]]:

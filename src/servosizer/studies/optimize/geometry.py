@@ -34,7 +34,7 @@ from servosizer.motion.task_motion import TaskMotion, snap_to_rest, task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.runtime.library import load_parametric_library
 from servosizer.sizing.catalog import Catalog, Motor
-from servosizer.sizing.selection import Sizing, select_motors
+from servosizer.sizing.selection import Sizing, select_drivetrains
 
 from ...io.errors import InputError
 from .nlp import KernelFunction, solve_nlp
@@ -443,6 +443,6 @@ def geometry_study(
     result.search = random_search(problem, int(result.solver["evaluations"]))
     text, model = optimised_model(problem, result.x, source_text, "model.toml (the optimum)")
     optimum = parametric.for_model(model)
-    start_sizing = select_motors(machine, tasks, catalog)
-    optimum_sizing = select_motors(optimum, task_motions(optimum, task_file), catalog)
+    start_sizing = select_drivetrains(machine, tasks, catalog)
+    optimum_sizing = select_drivetrains(optimum, task_motions(optimum, task_file), catalog)
     return GeometryStudy(result, text, model, start_sizing, optimum_sizing, time.perf_counter() - started)

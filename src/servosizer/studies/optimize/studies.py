@@ -19,7 +19,7 @@ from servosizer.runtime import DriveParameters, DynamicsOptions, Machine
 from servosizer.sizing.catalog import Catalog, Motor
 from servosizer.sizing.check_result import rms, time_average
 from servosizer.sizing.demand import drive_for_motors
-from servosizer.sizing.selection import select_motors
+from servosizer.sizing.selection import select_drivetrains
 
 from .drive_design import DesignProblem, optimise_drives
 from .jerk_limited import DEFAULT_MAX_JERK_M_S3, JerkLimitedResult, jerk_limited_time_optimal
@@ -271,7 +271,7 @@ def design_study(
     _, jacobian = problem.evaluate(result.continuous)
     error = gradient_check(lambda p: problem.evaluate(p, derivatives=False)[0], result.continuous, jacobian)
     snapped = problem.drive(result.snapped)
-    resized = select_motors(machine, tasks, catalog, base_drive=snapped)
+    resized = select_drivetrains(machine, tasks, catalog, base_drive=snapped)
     after = [s.chosen.motor.name if s.chosen else None for s in resized.selections]
     utilisation = {
         name: design_utilisation(problem, p) for name, p in (("start", result.start), ("snapped", result.snapped))

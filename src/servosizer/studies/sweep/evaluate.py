@@ -31,7 +31,7 @@ from servosizer.runtime.checks import KinematicsError
 from servosizer.runtime.library import ModelLibrary, load_library, load_parametric_library
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.demand import axis_figures, drive_for_motors
-from servosizer.sizing.selection import SizingError, select_motors
+from servosizer.sizing.selection import SizingError, select_drivetrains
 from servosizer.studies.simulation.batch import run_batch
 from servosizer.studies.simulation.common import ControlSettings
 from servosizer.studies.simulation.compiled import Case, Nominal
@@ -109,7 +109,7 @@ def evaluate_variant(
         row["parametric"] = machine.parametric
         task_file = load_tasks(tasks_path)
         tasks = task_motions(machine, task_file)
-        sizing = select_motors(machine, tasks, load_catalog(catalog_path))
+        sizing = select_drivetrains(machine, tasks, load_catalog(catalog_path))
         if not sizing.complete:
             missing = [s.axis for s in sizing.selections if s.chosen is None]
             raise SizingError(f"no catalog motor passes on {', '.join(missing)}")
