@@ -114,6 +114,7 @@ def generate(
 def bench(
     model_path: str | None,
     code_dir: str | None,
+    parametric: bool,
     samples: int,
     repeats: int,
     json_path: str | None,
@@ -125,7 +126,7 @@ def bench(
         from servosizer_bench.run import run_benchmark
     except ImportError as error:  # pragma: no cover - depends on the install
         fail(f"the benchmark needs SymPy and CasADi for its baselines: pip install 'servosizer[codegen]' ({error})")
-    run_benchmark(load_machine(model_path, code_dir), samples, repeats, json_path, csv_rows, simulations)
+    run_benchmark(load_machine(model_path, code_dir, parametric), samples, repeats, json_path, csv_rows, simulations)
 
 
 @click.command()

@@ -20,8 +20,6 @@ from servosizer.motion.task_motion import MAX_SAMPLES, TaskMotion, task_motions
 from servosizer.runtime import Machine
 from servosizer.sizing.catalog import Catalog, load_catalog
 
-from .options import PARAMETRIC_KEY
-
 #: The options of the command line that set a field an input error may name.
 FIELD_OPTIONS = {
     "motors": "--motors",
@@ -48,11 +46,9 @@ def fail(message: str) -> NoReturn:
     sys.exit(1)
 
 
-def load_machine(model_path: str | None, code_dir: str | None) -> Machine:
+def load_machine(model_path: str | None, code_dir: str | None, parametric: bool = False) -> Machine:
     """The model and its compiled code, the parametric code with ``--parametric`` (a bad model or
     stale code is refused by the command group)."""
-    context = click.get_current_context(silent=True)
-    parametric = bool(context and context.meta.get(PARAMETRIC_KEY))
     return Machine.load(model_path, code_dir, parametric=parametric)
 
 
@@ -112,6 +108,7 @@ def run_study(
     max_samples: int = MAX_SAMPLES,
     command: str = "servosizer",
     errors: tuple[type[BaseException], ...] = (),
+    parametric: bool = False,
 ) -> tuple[Path, dict[str, Any]]:
     """Load the machine, catalog and tasks, sample the tasks, run ``body`` and write its files as one directory.
 
@@ -120,7 +117,7 @@ def run_study(
     before any work.
     """
     check_output_directory(out_dir, "--out")
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
     columns = columns or (SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn())
     try:
         catalog = load_catalog(catalog_path)

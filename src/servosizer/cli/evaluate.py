@@ -66,9 +66,9 @@ def _table_command(path: str, output: str, evaluate: Callable) -> None:
 
 
 @csv_command("states")
-def kinematics(states: str, output: str, model_path: str | None, code_dir: str | None) -> None:
+def kinematics(states: str, output: str, model_path: str | None, code_dir: str | None, parametric: bool) -> None:
     """Direct kinematics of every row of STATES (columns q_s1 … q_th6)."""
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
 
     def evaluate(table):
         result = machine.direct_kinematics(table.columns(rate_names("q")))
@@ -78,7 +78,7 @@ def kinematics(states: str, output: str, model_path: str | None, code_dir: str |
 
 
 @csv_command("poses")
-def ik(poses: str, output: str, model_path: str | None, code_dir: str | None) -> None:
+def ik(poses: str, output: str, model_path: str | None, code_dir: str | None, parametric: bool) -> None:
     """Inverse kinematics of every row of POSES (columns tcp_x, tcp_y, tcp_z, r11 … r33).
 
     Returns q on the model's branch: the arm's branch holds the home pose;
@@ -86,7 +86,7 @@ def ik(poses: str, output: str, model_path: str | None, code_dir: str | None) ->
     branches.wrist_theta5_sign (theta5 > 0 for the reference model), with
     theta4 and theta6 in (-180, 180] degrees.
     """
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
 
     def evaluate(table):
         result = machine.inverse_kinematics(table.columns(list(POSE_NAMES)))
@@ -111,7 +111,13 @@ def ik(poses: str, output: str, model_path: str | None, code_dir: str | None) ->
     help="rad/s; > 0 replaces the sign rule by Mt0 w / sqrt(w^2 + scale^2).",
 )
 def dynamics(
-    states: str, output: str, model_path: str | None, code_dir: str | None, form: str, friction_speed_scale: float
+    states: str,
+    output: str,
+    model_path: str | None,
+    code_dir: str | None,
+    parametric: bool,
+    form: str,
+    friction_speed_scale: float,
 ) -> None:
     """Inverse dynamics of every row of STATES: motor torques and joint loads.
 
@@ -122,7 +128,7 @@ def dynamics(
     outrigger at P, N, world), w1..w6 (motor speeds, rad/s), band1..band6 (half-width of the
     friction band of a drive at rest, N m) and M_column (the column moment, N m).
     """
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
 
     def evaluate(table):
         options = DynamicsOptions(
@@ -141,13 +147,13 @@ def dynamics(
 @model_option
 @code_dir_option
 @click.option("--rate-hz", default=1000.0, show_default=True, type=POSITIVE, help="Sample rate of the motion.")
-def task(model_path: str | None, code_dir: str | None, rate_hz: float) -> None:
+def task(model_path: str | None, code_dir: str | None, parametric: bool, rate_hz: float) -> None:
     """The reference task: each actuator's stroke, speed and acceleration, and its motor's speed and torque.
 
     Torques are the exact inverse dynamics with the task's payload and the paper's friction rule;
     RMS is over the move.
     """
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
     console = Console()
     task_file = load_tasks(None)
     for spec in task_file.spec.task:

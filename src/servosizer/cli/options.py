@@ -47,15 +47,6 @@ model_option = click.option(
     default=None,
     help="Model file (default: the shipped reference model).",
 )
-#: Where ``--parametric`` is kept for :func:`servosizer.cli.common.load_machine` (the click context's meta).
-PARAMETRIC_KEY = "servosizer.parametric"
-
-
-def _remember_parametric(context: click.Context, _parameter: click.Parameter, value: bool) -> bool:
-    context.meta[PARAMETRIC_KEY] = value
-    return value
-
-
 _code_dir = click.option(
     "--code-dir",
     type=click.Path(file_okay=False),
@@ -65,8 +56,6 @@ _code_dir = click.option(
 _parametric = click.option(
     "--parametric",
     is_flag=True,
-    expose_value=False,
-    callback=_remember_parametric,
     help="Evaluate with the shipped parametric code (the model's points, mass properties and branch signs "
     "as inputs): any geometry without generating or compiling; --code-dir then names a parametric build.",
 )

@@ -55,6 +55,7 @@ from .options import (
 def size(
     model_path: str | None,
     code_dir: str | None,
+    parametric: bool,
     task_path: str | None,
     catalog_path: str | None,
     out_dir: str,
@@ -91,7 +92,16 @@ def size(
 
     columns = (TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn())
     target, summary = run_study(
-        model_path, code_dir, task_path, catalog_path, out_dir, body, columns, max_samples=max_samples, command="size"
+        model_path,
+        code_dir,
+        task_path,
+        catalog_path,
+        out_dir,
+        body,
+        columns,
+        max_samples=max_samples,
+        command="size",
+        parametric=parametric,
     )
     print_selection(Console(), summary)
     beside = "summary.json, samples.csv, figures/" if png else "summary.json, samples.csv"

@@ -117,6 +117,7 @@ from .options import (
 def simulate_command(
     model_path: str | None,
     code_dir: str | None,
+    parametric: bool,
     task_path: str | None,
     controller: str,
     bandwidth_hz: float,
@@ -195,7 +196,9 @@ def simulate_command(
 
     inputs = (model_path, code_dir, task_path, catalog_path, out_dir)
     errors = (SimulationError, CasesError)
-    target, summary = run_study(*inputs, body, max_samples=max_samples, command="simulate", errors=errors)
+    target, summary = run_study(
+        *inputs, body, max_samples=max_samples, command="simulate", errors=errors, parametric=parametric
+    )
     out = Console()
     if batch_path is not None:
         failed = summary["failed_cases"]
@@ -277,6 +280,7 @@ def simulate_command(
 def optimize(
     model_path: str | None,
     code_dir: str | None,
+    parametric: bool,
     task_path: str | None,
     study: str,
     max_jerk: float | None,
@@ -342,7 +346,9 @@ def optimize(
 
     inputs = (model_path, code_dir, task_path, catalog_path, out_dir)
     errors = (OptimizationError, GeometryError)
-    target, summary = run_study(*inputs, body, max_samples=max_samples, command="optimize", errors=errors)
+    target, summary = run_study(
+        *inputs, body, max_samples=max_samples, command="optimize", errors=errors, parametric=parametric
+    )
     out = Console()
     if summary["timing"]:
         t = summary["timing"]

@@ -85,6 +85,7 @@ def sweep(sweep_path: str, scheduler: str | None, workers: int | None, out_dir: 
 def workspace_map_command(
     model_path: str | None,
     code_dir: str | None,
+    parametric: bool,
     z_m: float,
     x_range: tuple[float, float],
     y_range: tuple[float, float],
@@ -102,7 +103,7 @@ def workspace_map_command(
         if not low < high:
             fail(f"{name} {low:g} {high:g}: the range must run from low to high")
     check_output_directory(out_dir, "--out")
-    machine = load_machine(model_path, code_dir)
+    machine = load_machine(model_path, code_dir, parametric)
     primitive = Primitive(length_m=length, acceleration_m_s2=acceleration, speed_m_s=speed, payload_kg=payload)
     result = workspace_map(machine, np.linspace(*x_range, points), np.linspace(*y_range, points), z_m, primitive)
     files, counts = map_files(result)

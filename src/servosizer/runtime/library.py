@@ -222,6 +222,19 @@ def regenerate_hint(model: Model, code_dir: Path | None) -> str:
     return f"run: servosizer generate{model_arg} --out {shlex.quote(str(code_dir))}"
 
 
+#: The libraries this process has opened, by file and its state on disk: the one cache of compiled code.
+_OPENED: dict[tuple[str, int, int], ModelLibrary] = {}
+
+
+def opened_library(path: Path) -> ModelLibrary:
+    """The compiled library at ``path``, opened once per process (again if the file changed on disk)."""
+    status = path.stat()
+    key = (str(path.resolve()), status.st_mtime_ns, status.st_size)
+    if key not in _OPENED:
+        _OPENED[key] = ModelLibrary(path)
+    return _OPENED[key]
+
+
 def load_library(model: Model, code_dir: str | Path | None = None) -> ModelLibrary:
     """The compiled library for ``model``: from ``code_dir``, else the one shipped in the package."""
     if code_dir is not None:
@@ -235,7 +248,7 @@ def load_library(model: Model, code_dir: str | Path | None = None) -> ModelLibra
             f"no compiled code for model '{model.name}' at {where}; {regenerate_hint(model, code_dir)}"
         )
     try:
-        library = ModelLibrary(path)
+        library = opened_library(path)
     except (OSError, AttributeError, ValueError, KeyError) as error:  # not a library, or not one of ours
         raise StaleCodeError(
             f"{path}: not a usable compiled model library ({str(error).splitlines()[0][:200]}); "
@@ -267,7 +280,7 @@ def load_parametric_library(code_dir: str | Path | None = None) -> ModelLibrary:
     if path is None or not path.exists():
         raise StaleCodeError(f"no parametric compiled code at {path or BUNDLED_PARAMETRIC_MODULE}; {hint}")
     try:
-        library = ModelLibrary(path)
+        library = opened_library(path)
     except (OSError, AttributeError, ValueError, KeyError) as error:
         raise StaleCodeError(
             f"{path}: not a usable compiled library ({str(error).splitlines()[0][:200]}); {hint}"

@@ -11,8 +11,9 @@ that names the first bad sample.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -92,19 +93,30 @@ def _as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
 class Machine(ForwardDynamics):
     """A validated model and its compiled library; forward dynamics in :class:`ForwardDynamics`."""
 
-    def __init__(self, model: Model, library: ModelLibrary) -> None:
+    def __init__(
+        self, model: Model, library: ModelLibrary, model_inputs: Mapping[str, np.ndarray] | None = None
+    ) -> None:
         self.model = model
         self.library = library
         self.limits = model.limits()
         self.condition_max = model.spec.singularity.condition_number_max
-        #: The parametric code's model blocks (points, mass properties, branch signs) of this model.
-        self.model_inputs: dict[str, np.ndarray] = {}
+        #: The parametric code's model blocks (points, mass properties, branch signs): the model's own,
+        #: or those given (:meth:`with_points`); read-only.
+        inputs: dict[str, np.ndarray] = {}
         if library.parametric:
-            self.model_inputs = {
-                "points": point_values(model),
-                "mass": mass_values(model),
-                "branches": branch_values(model),
-            }
+            inputs = {"points": point_values(model), "mass": mass_values(model), "branches": branch_values(model)}
+            inputs |= {name: np.array(values, dtype=float) for name, values in (model_inputs or {}).items()}
+        for values in inputs.values():
+            values.setflags(write=False)
+        self.model_inputs: Mapping[str, np.ndarray] = MappingProxyType(inputs)
+        self._frozen = True
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if getattr(self, "_frozen", False):
+            raise AttributeError(
+                f"a Machine is immutable: {name} cannot be set (with_points and for_model make new ones)"
+            )
+        super().__setattr__(name, value)
 
     @property
     def parametric(self) -> bool:
@@ -432,9 +444,7 @@ class Machine(ForwardDynamics):
         file (``self.model`` still describes the model the points came from)."""
         if not self.parametric:
             raise InputError("only the parametric code takes the points as inputs")
-        moved = Machine(self.model, self.library)
-        moved.model_inputs = {**self.model_inputs, "points": np.asarray(points, dtype=float)}
-        return moved
+        return Machine(self.model, self.library, {"points": points})
 
     def dynamics_per_drive(
         self,

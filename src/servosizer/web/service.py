@@ -19,7 +19,7 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.report.plot_data import motion_frames
 from servosizer.report.summary import Sources, summary_dict
 from servosizer.runtime import Machine
-from servosizer.runtime.library import ModelLibrary, load_library
+from servosizer.runtime.library import load_library
 from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_drivetrains
@@ -58,15 +58,10 @@ def read_documents(model_path: str | None, task_path: str | None, catalog_path: 
     return Documents(model, task, catalog, Sources(model_source, task_source, catalog_source))
 
 
-_LIBRARIES: dict[str, ModelLibrary] = {}
-
-
 def machine_for(model_data: dict[str, Any], source: str) -> Machine:
-    """The machine of a model document; its compiled code is loaded once per geometry (model hash)."""
+    """The machine of a model document, on its compiled code (opened once per process by the runtime)."""
     model = parse_model(model_data, source)
-    if model.hash not in _LIBRARIES:
-        _LIBRARIES[model.hash] = load_library(model)
-    return Machine(model, _LIBRARIES[model.hash])
+    return Machine(model, load_library(model))
 
 
 def size(

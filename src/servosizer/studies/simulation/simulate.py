@@ -10,6 +10,7 @@ acceleration matched at every sample), so its derivatives are consistent at any 
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import dataclass
@@ -45,6 +46,17 @@ class IntegratorSettings:
                 raise InputError(f"integrator {name} must be > 0, got {getattr(self, name)}")
 
 
+@dataclass(frozen=True)
+class Hold:
+    """What a sampled drive holds over one control period: the command from the tick (after the delay)
+    and the current loop's output at the tick, which follows it with time constant ``lag_s``."""
+
+    tick_s: float
+    command_nm: np.ndarray
+    lag_nm: np.ndarray
+    lag_s: float
+
+
 class _Plant:
     """The right-hand side of the closed loop, batched over columns of y (12, k)."""
 
@@ -57,9 +69,15 @@ class _Plant:
         drive = model.drive
         self.motor_from_actuator = np.linalg.inv(drive.actuator_from_motor())
         self.evaluations = 0
-        #: Discrete control: (tick time, the held command, the current loop's output at the tick, its
-        #: time constant); None: the controller acts at every instant.
-        self.hold: tuple[float, np.ndarray, np.ndarray, float] | None = None
+        #: Discrete control: what the drive holds over the current period; None: the controller acts
+        #: at every instant. A plant that holds is a copy (:meth:`holding`), never this one changed.
+        self.hold: Hold | None = None
+
+    def holding(self, hold: Hold | None) -> _Plant:
+        """This plant with its drive holding ``hold`` over a control period."""
+        other = copy.copy(self)
+        other.hold = hold
+        return other
 
     def command(self, t: float, q: np.ndarray, qd: np.ndarray):
         """A and b (only for a controller that uses the model; else None) and the controller's command."""
@@ -78,7 +96,7 @@ class _Plant:
             a, b, command = self.command(t, q, qd)
         else:
             a = b = None
-            tick, held, lag, lag_s = self.hold
+            tick, held, lag, lag_s = self.hold.tick_s, self.hold.command_nm, self.hold.lag_nm, self.hold.lag_s
             decay = math.exp(-(t - tick) / lag_s) if lag_s > 0 else 0.0
             command = np.broadcast_to(held + (lag - held) * decay, q.shape)
         speed = qd @ self.motor_from_actuator.T
@@ -144,14 +162,13 @@ def _integrate_discrete(plant: _Plant, ticks: np.ndarray, y0: np.ndarray, contro
         held_at[k], lag_at[k] = held, lag
         if k == ticks.size - 1:
             break
-        plant.hold = (tick, held, lag, control.current_lag_s)
-        _, y, nfev, njev = _integrate_continuous(plant, (tick, ticks[k + 1]), states[k], None, settings, atol)
+        period_plant = plant.holding(Hold(tick, held, lag, control.current_lag_s))
+        _, y, nfev, njev = _integrate_continuous(period_plant, (tick, ticks[k + 1]), states[k], None, settings, atol)
         states[k + 1] = y[-1]
         evaluations, jacobians = evaluations + nfev, jacobians + njev
         period = ticks[k + 1] - tick
         decay = math.exp(-period / control.current_lag_s) if control.current_lag_s > 0 else 0.0
         lag = held + (lag - held) * decay
-    plant.hold = None
     return states, held_at, lag_at, evaluations, jacobians
 
 
@@ -227,13 +244,11 @@ def simulate(
     limit = np.empty_like(q)
     speed = np.empty_like(q)
     for k, ti in enumerate(t):
-        if control.discrete:
-            plant.hold = (ti, held_at[k], lag_at[k], control.current_lag_s)
-        _, _, c, ap, lim, sp = plant.loads(ti, q[k : k + 1], qd[k : k + 1])
+        hold = Hold(ti, held_at[k], lag_at[k], control.current_lag_s) if control.discrete else None
+        _, _, c, ap, lim, sp = plant.holding(hold).loads(ti, q[k : k + 1], qd[k : k + 1])
         command[k], applied[k], limit[k], speed[k] = c[0], ap[0], lim[0], sp[0]
         if control.discrete:
             command[k] = held_at[k]
-    plant.hold = None
     tcp_error, orientation_error = tracking_errors(machine, q, q_ref)
     return SimulationResult(
         task=task,

@@ -11,7 +11,6 @@ writing) is still stored once.
 
 from __future__ import annotations
 
-import functools
 import json
 import os
 import time
@@ -28,7 +27,7 @@ from servosizer.motion.task_file import TaskError, TaskFile, load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import Friction, Machine
 from servosizer.runtime.checks import KinematicsError
-from servosizer.runtime.library import ModelLibrary, load_library, load_parametric_library
+from servosizer.runtime.library import load_library, load_parametric_library
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.demand import axis_figures, drive_for_motors
 from servosizer.sizing.selection import SizingError, select_drivetrains
@@ -44,12 +43,6 @@ def variant_file(out_dir: Path, variant_id: str) -> Path:
     return out_dir / "variants" / f"{variant_id}.parquet"
 
 
-@functools.cache
-def _parametric_library() -> ModelLibrary:
-    """The shipped parametric code, loaded once per worker process."""
-    return load_parametric_library()
-
-
 def machine_for(model: Model) -> Machine:
     """The shipped model, or a variant of its drives or payload alone (runtime inputs of the same
     derivation: same points, mass properties and branches), on the shipped baked code; any other
@@ -60,7 +53,7 @@ def machine_for(model: Model) -> Machine:
         return Machine(model, load_library(model))
     if _same_derivation(model, reference):
         return Machine(model, load_library(reference))
-    return Machine(model, _parametric_library())
+    return Machine(model, load_parametric_library())
 
 
 def _same_derivation(model: Model, reference: Model) -> bool:
