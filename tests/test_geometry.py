@@ -122,7 +122,7 @@ def test_the_geometry_study_on_the_reference_task(tmp_path) -> None:
     assert record["total_rated_power_w"]["optimum"] == sized["optimum"]["total_rated_power_w"]
     # the objective at the optimum, recomputed on the optimised model's baked code
     catalog = load_catalog(None)
-    motors = [catalog[name] for name in record["motors"]]
+    motors = [catalog.motor(name) for name in record["motors"]]
     _, drive, _ = study_motors(Machine.load(), task_motions(Machine.load(), load_tasks()), catalog, None)
     objective = summed_rms_utilisation(Machine.load(model_path, code), drive, motors)
     assert objective == pytest.approx(record["optimum"]["objective"], rel=1e-6)

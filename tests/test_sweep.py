@@ -21,7 +21,7 @@ from servosizer.runtime import DynamicsOptions
 from servosizer.runtime.library import load_library
 from servosizer.studies.sweep.evaluate import evaluate_variant, variant_file
 from servosizer.studies.sweep.run import run_sweep
-from servosizer.studies.sweep.summary import pareto_mask
+from servosizer.studies.sweep.summary import pareto_mask, read_results, write_summary
 from servosizer.studies.sweep.variants import SweepError, load_sweep
 from servosizer.studies.workspace import OK, Primitive, evaluate_point, workspace_map
 
@@ -201,7 +201,8 @@ def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
 
     sweep = load_sweep(ROOT / "tests/data/sweep-simulation.toml")
     out = tmp_path / "out"
-    run_sweep(sweep, out, workers=1)
+    run = run_sweep(sweep, out, workers=1)
+    write_summary(out, read_results(out), run, sweep.spec.sweep.name)
     assert_matches_schema(out / "summary.json", "sweep-summary.json")
     rows = pq.read_table(out / "results.parquet").to_pylist()
     assert len(rows) == 2 and all(r["feasible"] for r in rows), [r["reason"] for r in rows]

@@ -225,7 +225,7 @@ def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell | Sampled, q
         gap = np.abs(motion.q[0] - q)
         if gap.max() > 1e-6:
             k = int(np.argmax(gap))
-            raise ValueError(
+            raise InputError(
                 f"{move.file} starts {gap[k]:.3g} away from where the last move ended in {Q_NAMES[k]}: "
                 "its first sample must be the pose the task is in"
             )
@@ -291,7 +291,7 @@ def _continue_wrist(q: np.ndarray, previous: np.ndarray) -> None:
     gap = np.abs(q[0] - previous)
     if gap.max() > 1e-6:
         k = int(np.argmax(gap))
-        raise ValueError(
+        raise InputError(
             f"the inverse kinematics starts this move {gap[k]:.3g} away from where the last one ended in "
             f"{Q_NAMES[k]} (another wrist solution); reach this pose with a joint move first"
         )

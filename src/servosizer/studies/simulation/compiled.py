@@ -154,10 +154,12 @@ def _lanes(
             else:
                 if catalog is None:
                     raise InputError(f"case {index}: motors need a catalog")
-                try:
-                    motors = [catalog.motor(name) for name in names]
-                except InputError as error:
-                    raise InputError(f"case {index}: motors: {error}", field="motors", row=index) from None
+                unknown = [name for name in names if name not in catalog]
+                if unknown:
+                    raise InputError(
+                        f"case {index}: motors: no motor {unknown[0]!r} in the catalog", field="motors", row=index
+                    )
+                motors = [catalog[name] for name in names]
                 drives[names] = (_rotor_swap(nominal.drive, nominal.motors, motors), motors)
         drive, motors = drives[names]
         kind = case.controller or nominal.controller
