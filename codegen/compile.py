@@ -20,7 +20,6 @@ from pathlib import Path
 #: -fopenmp-simd honours `#pragma omp simd` without an OpenMP runtime. No -ffast-math: no
 #: reassociation, NaN and infinities keep their IEEE meaning.
 CFLAGS = [
-    "-O3",
     "-fPIC",
     "-fno-math-errno",
     "-fno-trapping-math",
@@ -29,6 +28,19 @@ CFLAGS = [
     "-fvisibility=hidden",
     "-std=c11",
 ]
+#: The optimisation level: -O3, the shipped build's. ``SERVOSIZER_OPTIMIZATION`` may lower it for
+#: builds whose speed does not matter (the test suite's user models: their numbers agree to 1e-12).
+OPTIMIZATION_LEVELS = ("-O0", "-O1", "-O2", "-O3")
+
+
+def optimization_flag() -> str:
+    """The -O flag of this build (``SERVOSIZER_OPTIMIZATION``, default -O3)."""
+    level = os.environ.get("SERVOSIZER_OPTIMIZATION", "-O3")
+    if level not in OPTIMIZATION_LEVELS:
+        raise RuntimeError(f"SERVOSIZER_OPTIMIZATION must be one of {', '.join(OPTIMIZATION_LEVELS)}, got {level!r}")
+    return level
+
+
 #: libmvec supplies the vector sin, cos, atan2 that the kernels call.
 LIBRARIES = ["mvec", "m"]
 #: The C files of a generated model are listed under "sources" in its manifest.json.
@@ -41,13 +53,14 @@ def compile_shared_library(
     compiler = compiler or os.environ.get("CC", "cc")
     if shutil.which(compiler) is None:
         raise RuntimeError(f"no C compiler '{compiler}' found: install gcc or set CC")
+    optimization = optimization_flag()
     target.parent.mkdir(parents=True, exist_ok=True)
     build_dir = Path(tempfile.mkdtemp(prefix=".build-", dir=target.parent))
     try:
 
         def compile_one(source: Path) -> Path:
             obj = build_dir / (source.stem + ".o")
-            command = [compiler, *CFLAGS, "-c", str(source), "-o", str(obj)]
+            command = [compiler, optimization, *CFLAGS, "-c", str(source), "-o", str(obj)]
             result = subprocess.run(command, capture_output=True, text=True)
             if result.returncode != 0:
                 raise RuntimeError(f"compiling {source} failed:\n{result.stderr[-4000:]}")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +11,9 @@ import pytest
 from servosizer.runtime import Machine
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The models the tests generate are compiled without optimisation: the same C and the same numbers
+#: to 1e-12 in a twentieth of the time (the shipped libraries, built at install, are -O3).
+os.environ.setdefault("SERVOSIZER_OPTIMIZATION", "-O0")
 #: What `servosizer size` calls of a model's code (the sizing and its report): what a model of another
 #: geometry compiles to be sized, and what the parametric code has of the baked code's functions.
 SIZE_FUNCTIONS = (
@@ -22,6 +26,11 @@ SIZE_FUNCTIONS = (
     "motor_torques",
     "motor_torques_jacobian_rates",
 )
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The fast set first, the slow tests (compiling, IPOPT, Dask, a browser) after it."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is not None)
 
 
 def assert_matches_schema(path: Path, schema: str) -> dict:

@@ -46,6 +46,7 @@ def test_generated_code_is_up_to_date(fresh) -> None:
     assert not stale, f"{directory.name} is stale ({stale}): run 'servosizer generate{flag}'"
 
 
+@pytest.mark.slow
 def test_generation_is_deterministic_across_processes(fresh) -> None:
     """Same model, same bytes: a process with another hash seed produces identical files."""
     parametric, generated = fresh
@@ -173,6 +174,7 @@ def test_stale_code_is_refused_with_a_regeneration_hint(tmp_path: Path) -> None:
         load_library(changed, GENERATED)
 
 
+@pytest.mark.slow
 def test_check_flags_stale_directory(tmp_path: Path) -> None:
     """`servosizer generate --check` exits non-zero on a stale directory and zero on the committed one."""
     import shutil
@@ -204,6 +206,7 @@ def test_check_flags_stale_directory(tmp_path: Path) -> None:
     assert left.returncode != 0 and "batch_old_function.c" in left.stderr and "notes.c" not in left.stderr
 
 
+@pytest.mark.slow
 def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:
     """A changed geometry regenerates into a directory of the user's choice and takes effect."""
     source = (ROOT / "src" / "servosizer" / "data" / "reference.toml").read_text()
@@ -235,6 +238,7 @@ def test_user_model_is_generated_compiled_and_loaded(tmp_path: Path) -> None:
         user.motor_torques(q, q * 0, q * 0)
 
 
+@pytest.mark.slow
 def test_generate_refuses_an_unknown_function_by_name(tmp_path: Path) -> None:
     out = subprocess.run(
         [sys.executable, "-m", "servosizer.cli", "generate", "--out", str(tmp_path / "g"), "--functions", "nope"],

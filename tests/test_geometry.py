@@ -87,6 +87,7 @@ def test_bad_free_points_and_bounds_are_named() -> None:
         displacement_bounds(labels, {"E": 0.1})
 
 
+@pytest.mark.slow
 def test_the_geometry_study_on_the_reference_task(tmp_path) -> None:
     """Done when: the optimised model, generated and sized through the baked path, needs no more total
     rated motor power than the reference, is strictly better on the objective, and no random geometry of

@@ -410,6 +410,7 @@ def test_a_fifo_is_written_through_and_a_link_followed(tmp_path: Path) -> None:
     assert link.is_symlink() and target.read_text().startswith("q_s1,")
 
 
+@pytest.mark.slow
 def test_stale_temporaries_of_dead_processes_are_removed(tmp_path: Path) -> None:
     (tmp_path / "s.csv").write_text(STATES_CSV)
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
@@ -433,6 +434,7 @@ def _default_signals() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("signum, code", [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
 def test_a_signal_leaves_the_earlier_report_and_no_temporaries(tmp_path: Path, signum: int, code: int) -> None:
     """Interrupted while it works, size ends with the shell's code, nothing written, the old report intact."""

@@ -98,6 +98,7 @@ def test_reported_gradients_equal_finite_differences(timing):
     assert timing.gradient_error < 1e-6
 
 
+@pytest.mark.slow
 def test_drive_design(machine, tasks, motors):
     study = design_study(machine, tasks, load_catalog(EXAMPLE_CATALOG), motors)
     result = study.result
@@ -112,6 +113,7 @@ def test_drive_design(machine, tasks, motors):
     assert all(name is not None for name in study.motors_after)
 
 
+@pytest.mark.slow
 def test_optimize_command(tmp_path):
     out = tmp_path / "optimization"
     result = CliRunner().invoke(main, ["optimize", "--intervals", "30", "--out", str(out)])

@@ -235,6 +235,7 @@ def _toml(data: dict) -> str:
     return tomli_w.dumps(data)
 
 
+@pytest.mark.slow
 def test_two_geometries_against_their_compiled_baked_code(compiled_geometries, parametric: Machine) -> None:
     for model_path, code_dir in compiled_geometries:
         baked = Machine.load(model_path, code_dir)
@@ -249,6 +250,7 @@ def test_two_geometries_against_their_compiled_baked_code(compiled_geometries, p
             )
 
 
+@pytest.mark.slow
 def test_the_dynamics_command_with_parametric_matches_the_baked_code(compiled_geometries, tmp_path) -> None:
     model_path, code_dir = compiled_geometries[0]
     baked = Machine.load(model_path, code_dir)

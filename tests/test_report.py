@@ -65,21 +65,36 @@ def test_summary_json(report, machine):
     assert summary["complete"] is True
     assert summary["model"]["sha256"] == machine.model.hash
     assert [t["name"] for t in summary["tasks"]] == ["trapezoidal", "triangular"]
+    with (out / "samples.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
     for name in ("M1", "M2", "M3", "M4", "M5", "M6"):
         record = summary["axes"][name]
         assert record["motor"]
-        for field in ("peak_torque_nm", "rms_torque_nm", "peak_speed_rad_s"):
-            assert record[field] >= 0.0
-        assert set(record["margins"]) == set(CHECKS)
+        # the axis's figures are those of the samples written beside the summary (another path)
+        k = name[1]
+        torque = np.array([float(r[f"M{k}_nm"]) for r in rows])
+        assert record["peak_torque_nm"] == pytest.approx(np.abs(torque).max(), rel=1e-12)
+        assert record["peak_speed_rad_s"] == pytest.approx(max(abs(float(r[f"w{k}_rad_s"])) for r in rows), rel=1e-12)
+        rms_by_task = []
         for task in ("trapezoidal", "triangular"):
-            for check in CHECKS:
-                entry = record["checks"][task][check]
-                assert entry["status"] in ("passed", "failed", "not checked")
+            t = np.array([float(r["t_s"]) for r in rows if r["task"] == task])
+            m = np.array([float(r[f"M{k}_nm"]) for r in rows if r["task"] == task])
+            rms_by_task.append(np.sqrt(np.trapezoid(m**2, t) / (t[-1] - t[0])))
+        assert record["rms_torque_nm"] == pytest.approx(max(rms_by_task), rel=1e-12)
+        assert set(record["margins"]) == set(CHECKS)
+        deciding = []
+        for check in CHECKS:
+            entries = [record["checks"][task][check] for task in ("trapezoidal", "triangular")]
+            for entry in entries:
                 if entry["status"] == "not checked":
                     assert entry["utilisation"] is None and entry["detail"].startswith("not checked: ")
                     assert check in record["not_checked"]
-                elif entry["utilisation"] is not None:
-                    assert entry["margin"] == pytest.approx(1.0 - entry["utilisation"])
+            used = [e["utilisation"] for e in entries if e["status"] != "not checked" and e["utilisation"] is not None]
+            if used:  # the margin of the worst task
+                assert record["margins"][check] == pytest.approx(1.0 - max(used), rel=1e-12)
+                deciding += [] if CHECKS[check].advisory else [(max(used), check)]
+        # the binding check is the highest utilisation among the deciding checks made
+        assert (record["binding"]["utilisation"], record["binding"]["check"]) == max(deciding)
         # the bill of materials: every part with its source; the drive parameters the dynamics used
         train = record["drivetrain"]
         parts = [train[k] for k in ("motor", "screw", "gearhead", "amplifier", "resistor") if train[k]]
@@ -156,6 +171,7 @@ def render_in_chromium(page, tmp_path, figures: int) -> None:
     assert screenshot.stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_report_renders_in_headless_chromium(report, tmp_path):
     """Ten interactive figures (six torque-speed diagrams, the utilisation map, two time histories, the
     3D view), drawn offline: plotly.js and the numbers are in the file, which loads nothing else."""

@@ -99,6 +99,7 @@ def test_a_too_small_motor_saturates(machine, trapezoid):
     assert result.tcp_error_m.max() > 1e-2
 
 
+@pytest.mark.slow
 def test_simulate_command_writes_its_report(tmp_path):
     out = tmp_path / "simulation"
     result = CliRunner().invoke(main, ["simulate", "--out", str(out), "--controller", "computed-torque"])

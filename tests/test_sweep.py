@@ -54,6 +54,7 @@ def test_variants_and_refusals(tmp_path):
         load_sweep(bad)
 
 
+@pytest.mark.slow
 def test_a_killed_worker_loses_nothing_and_a_rerun_skips_what_is_stored(tmp_path):
     from dask.distributed import Client, LocalCluster
 
@@ -88,6 +89,7 @@ def test_a_killed_worker_loses_nothing_and_a_rerun_skips_what_is_stored(tmp_path
     assert again["evaluated_now"] == 1 and again["skipped_as_stored"] == 5 and again["rows"] == 6
 
 
+@pytest.mark.slow
 def test_a_geometry_sweep_runs_on_the_parametric_code_with_no_compiler(tmp_path, monkeypatch):
     """3 pivot positions x 2 leads: the new geometries on the shipped parametric code (no compiler
     on PATH, and none invoked), each sized as its own compiled code would size it; an impossible
@@ -115,6 +117,7 @@ def test_a_geometry_sweep_runs_on_the_parametric_code_with_no_compiler(tmp_path,
     assert "ranges.s1_m" in row["reason"] and "home pose" in row["reason"], row["reason"]
 
 
+@pytest.mark.slow
 def test_a_variant_on_the_parametric_code_sizes_as_its_compiled_code(tmp_path):
     """The same variant sized on its own compiled baked code and on the parametric code."""
     from servosizer.motion.task_file import load_tasks
@@ -184,6 +187,7 @@ def test_pareto_front_keeps_variants_that_differ_only_in_rounding():
     assert pareto_mask(cost, time_s).tolist() == [True, True, True, True, False]
 
 
+@pytest.mark.slow
 def test_a_simulation_section_simulates_every_variant_on_its_motors(tmp_path):
     """Two leads, each sized and simulated (PD-FF at 15 Hz, sampled at 1 kHz) on its chosen motors, on
     the shipped baked code (a change of drives alone is a runtime input); the figures equal the

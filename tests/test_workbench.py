@@ -247,6 +247,7 @@ def _utilisation(page, axis: str, check: str) -> float:
     return float(cell.get_attribute("data-utilisation"))
 
 
+@pytest.mark.slow
 def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_summary, tmp_path):
     context, page, errors = _open(browser, server)
     assert page.evaluate("document.body.dataset.state") == "ready"
@@ -266,6 +267,7 @@ def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_sum
     context.close()
 
 
+@pytest.mark.slow
 def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path):
     context, page, errors = _open(browser, server)
     _edit(page, "task.0.move.0.acceleration_m_s2", "3.0")
@@ -286,6 +288,7 @@ def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path
     context.close()
 
 
+@pytest.mark.slow
 def test_bad_input_is_named_next_to_its_field(browser, server):
     context, page, errors = _open(browser, server)
     _edit(page, "task.0.move.0.acceleration_m_s2", "-4", state="error")
@@ -300,6 +303,7 @@ def test_bad_input_is_named_next_to_its_field(browser, server):
     context.close()
 
 
+@pytest.mark.slow
 def test_the_profile_kind_switches_to_an_s_curve(browser, server):
     context, page, errors = _open(browser, server)
     before = int(page.evaluate("document.body.dataset.updates"))
@@ -312,6 +316,7 @@ def test_the_profile_kind_switches_to_an_s_curve(browser, server):
     context.close()
 
 
+@pytest.mark.slow
 def test_two_sessions_do_not_see_each_others_edits(browser, server):
     first, page_a, _ = _open(browser, server)
     second, page_b, _ = _open(browser, server)
@@ -325,6 +330,7 @@ def test_two_sessions_do_not_see_each_others_edits(browser, server):
     second.close()
 
 
+@pytest.mark.slow
 def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, server):
     context, page, errors = _open(browser, server)
     assert page.evaluate("document.getElementById('motion').data.length") == 15  # 14 bodies and the TCP path
@@ -346,6 +352,7 @@ def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, serv
     context.close()
 
 
+@pytest.mark.slow
 def test_pinning_the_choice_keeps_every_figure(browser, server):
     context, page, errors = _open(browser, server)
     before = {axis: _utilisation(page, axis, "rms_torque") for axis in ("M1", "M2", "M3", "M4", "M5", "M6")}
@@ -369,6 +376,7 @@ def _median_edit_ms(page, edits: int = 20) -> tuple[float, float | None]:
     return redrawn, statistics.median(selection) if selection else None
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not os.environ.get("SERVOSIZER_WORKBENCH_LATENCY"), reason="a benchmark, not a test")
 def test_latency_of_an_edit(browser, server):
     """SERVOSIZER_WORKBENCH_LATENCY=1: the medians of 20 edits, from the change to the redrawn page; with
