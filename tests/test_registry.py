@@ -1,0 +1,62 @@
+"""The check registry decides what every front end shows: a check declared once appears everywhere."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from servosizer.motion.task_file import load_tasks
+from servosizer.motion.task_motion import task_motions
+from servosizer.report.bundle import report_files
+from servosizer.report.rows import selection_rows
+from servosizer.report.summary import Sources, summary_dict
+from servosizer.sizing import kinds
+from servosizer.sizing.catalog import load_catalog
+from servosizer.sizing.check_result import CheckResult
+from servosizer.sizing.registry import Check
+from servosizer.sizing.selection import select_drivetrains
+
+
+def _peak_speed_below(limit_rad_s: float):
+    def evaluate(context) -> CheckResult:
+        speed = np.abs(context.demand.speed_rad_s)
+        k = int(np.argmax(speed))
+        return CheckResult("speed_cap", float(speed[k]) / limit_rad_s, float(speed[k]), limit_rad_s, "rad/s", k, "cap")
+
+    return evaluate
+
+
+@pytest.fixture
+def with_check(monkeypatch):
+    """A check added to the registry as a new part module would add it (one declaration)."""
+
+    def add(check: Check) -> None:
+        monkeypatch.setitem(kinds.CHECKS, check.name, check)
+
+    return add
+
+
+def test_a_declared_check_reaches_the_selection_the_summary_the_report_and_the_table(machine, with_check):
+    tasks = task_motions(machine, load_tasks(None))
+    catalog = load_catalog(None)
+    with_check(Check("speed_cap", "motor speed vs a cap of 250 rad/s", "speed cap", "motor", "mechanical", 2,
+                     _peak_speed_below(250.0)))
+    sizing = select_drivetrains(machine, tasks, catalog)
+    summary = summary_dict(sizing, machine, Sources("model", "tasks", "catalog"))
+    assert summary["checks"]["speed_cap"] == "motor speed vs a cap of 250 rad/s"
+    for record in summary["axes"].values():
+        if record["motor"] is None:
+            continue
+        entry = record["checks"]["trapezoidal"]["speed_cap"]
+        assert entry["utilisation"] <= 1.0 and record["margins"]["speed_cap"] is not None
+    # the cap decides: some axis now rejects a smaller candidate for it, or binds on it
+    reasons = {c for record in summary["axes"].values() for r in record["rejected_smaller"] for c in r["fails"]}
+    binding = {record["binding"]["check"] for record in summary["axes"].values() if record["binding"]}
+    assert "speed_cap" in reasons | binding
+    rows = selection_rows(summary)
+    assert any(row.binding_short == "speed cap" for row in rows) or "speed_cap" in reasons
+    files, _ = report_files(sizing, machine, Sources("model", "tasks", "catalog"))
+    assert b"speed cap" in files["report.html"]
+    assert json.loads(files["summary.json"])["checks"]["speed_cap"]
