@@ -20,7 +20,6 @@ import numpy as np
 from ..io.errors import InputError
 from ..model import Model, load_model
 from ..model.names import (
-    DRIVE_PARAMETER_NAMES,
     JOINT_NAMES,
     POSE_NAMES,
     Q_NAMES,
@@ -28,17 +27,16 @@ from ..model.names import (
     TWIST_RATE_NAMES,
     rate_names,
 )
-from ..model.parameters import POINT_PARAMETER_NAMES, branch_values, mass_values, point_values
+from ..model.parameters import branch_values, mass_values, point_values
 from . import checks
 from .drives import DriveParameters
 from .forward import ForwardDynamics
+from .jacobians import TorqueJacobians
 from .library import CompiledFunction, ModelLibrary, load_library, load_parametric_library
 from .options import DynamicsOptions
-from .result import Result
+from .point_jacobians import PointJacobians
+from .result import Result, as_samples
 
-#: The Jacobians of the motor torques the compiled code provides.
-JACOBIAN_BLOCKS = ("q", "qd", "qdd", "drive")
-_JACOBIAN_WIDTH = {"q": len(Q_NAMES), "qd": len(Q_NAMES), "qdd": len(Q_NAMES), "drive": len(DRIVE_PARAMETER_NAMES)}
 #: The compiled inverse dynamics of each form.
 DYNAMICS_FUNCTIONS = {"exact": "inverse_dynamics", "paper": "inverse_dynamics_paper"}
 #: The compiled functions of (q, qd, qdd, drive, friction).
@@ -52,46 +50,9 @@ DYNAMICS_KERNELS = (
 )
 
 
-def _jacobian_kernels(blocks: tuple[str, ...]) -> list[tuple[str, tuple[str, ...]]]:
-    """The cheapest compiled kernels that hold the Jacobian ``blocks``, with the blocks each holds."""
-    unknown = set(blocks) - set(JACOBIAN_BLOCKS)
-    if unknown:
-        raise InputError(f"unknown Jacobian block(s) {sorted(unknown)}; choose from {JACOBIAN_BLOCKS}")
-    if "q" in blocks:
-        return [("motor_torques_jacobian", JACOBIAN_BLOCKS)]
-    return [
-        (name, kernel_blocks)
-        for name, kernel_blocks in (
-            ("motor_torques_jacobian_rates", ("qd", "qdd")),
-            ("motor_torques_jacobian_drive", ("drive",)),
-        )
-        if set(kernel_blocks) & set(blocks)
-    ]
-
-
-def _jacobian_blocks(array: np.ndarray, kernel_blocks: tuple[str, ...]) -> dict[str, np.ndarray]:
-    """A Jacobian kernel's (N, 6 + 6 w) output as the torques (N, 6) and each block (N, 6, width)."""
-    out = {"torque": array[:, :6]}
-    width = sum(_JACOBIAN_WIDTH[b] for b in kernel_blocks)
-    jac = array[:, 6:].reshape(-1, 6, width)
-    start = 0
-    for b in kernel_blocks:
-        out[b] = jac[:, :, start : start + _JACOBIAN_WIDTH[b]]
-        start += _JACOBIAN_WIDTH[b]
-    return out
-
-
-def _as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
-    a = np.asarray(x, dtype=np.float64)
-    if a.ndim == 1:
-        a = a[None, :]
-    if a.ndim != 2 or a.shape[1] != width:
-        raise InputError(f"{name} must have shape (N, {width}), got {np.shape(x)}")
-    return a
-
-
-class Machine(ForwardDynamics):
-    """A validated model and its compiled library; forward dynamics in :class:`ForwardDynamics`."""
+class Machine(ForwardDynamics, TorqueJacobians, PointJacobians):
+    """A validated model and its compiled library, immutable; forward dynamics in :class:`ForwardDynamics`, the
+    parametric code's point Jacobians and variants in :class:`PointJacobians`."""
 
     def __init__(
         self, model: Model, library: ModelLibrary, model_inputs: Mapping[str, np.ndarray] | None = None
@@ -187,7 +148,7 @@ class Machine(ForwardDynamics):
         ``check_ranges=False`` keeps every other check but lets coordinates
         leave their ranges (see :meth:`range_violations`).
         """
-        q = _as_samples(q, 6, "q")
+        q = as_samples(q, 6, "q")
         if check:
             checks.check_finite("q", q, rate_names("q"))
             if check_ranges:
@@ -199,7 +160,7 @@ class Machine(ForwardDynamics):
 
     def range_violations(self, q: np.ndarray) -> list[checks.RangeLimitError]:
         """Every actuated and passive coordinate that leaves its range along q (N, 6)."""
-        q = _as_samples(q, 6, "q")
+        q = as_samples(q, 6, "q")
         result = self.direct_kinematics(q, check=False)
         values = {n: q[:, k] for k, n in enumerate(Q_NAMES)}
         values.update({n: result[n] for n in ("theta1", "beta", "alpha")})
@@ -229,7 +190,7 @@ class Machine(ForwardDynamics):
 
     def body_poses(self, q: np.ndarray, check: bool = True, threads: int | None = None) -> Result:
         """Every body's rotation, origin and centre of mass (world), from q (N, 6)."""
-        q = _as_samples(q, 6, "q")
+        q = as_samples(q, 6, "q")
         if check:
             self.direct_kinematics(q, threads=threads)
         return self._evaluate("body_poses", q, threads=threads)
@@ -245,7 +206,7 @@ class Machine(ForwardDynamics):
         self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, check: bool, threads: int | None, check_ranges: bool
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(q, qd, qdd) as (N, 6) arrays, checked for NaN and, through the kinematics, for reach."""
-        q, qd, qdd = (_as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+        q, qd, qdd = (as_samples(x, 6, n) for x, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
         if check:
             checks.check_finite("qd", qd, rate_names("qd"))
             checks.check_finite("qdd", qdd, rate_names("qdd"))
@@ -262,7 +223,7 @@ class Machine(ForwardDynamics):
         the sign of ``branches.wrist_theta5_sign`` is returned, theta4 and
         theta6 in (-pi, pi].
         """
-        pose = _as_samples(pose, 12, "pose")
+        pose = as_samples(pose, 12, "pose")
         if check:
             self._check_pose(pose)
         result = self._evaluate("inverse_kinematics", pose, threads=threads)
@@ -300,9 +261,9 @@ class Machine(ForwardDynamics):
         check_ranges: bool = True,
     ) -> Result:
         """(q, qd, qdd) from TCP pose (N, 12), twist (v, omega) and its rate (a, omegad), world axes."""
-        pose = _as_samples(pose, 12, "pose")
-        twist = _as_samples(twist, 6, "twist")
-        twist_rate = _as_samples(twist_rate, 6, "twist_rate")
+        pose = as_samples(pose, 12, "pose")
+        twist = as_samples(twist, 6, "twist")
+        twist_rate = as_samples(twist_rate, 6, "twist_rate")
         if check:
             self._check_pose(pose)
             checks.check_finite("twist", twist, TWIST_NAMES)
@@ -347,104 +308,6 @@ class Machine(ForwardDynamics):
     ) -> np.ndarray:
         """The six motor torques alone (N, 6), exact form: the fastest call."""
         return self._dynamics("motor_torques", q, qd, qdd, options, check, check_ranges, threads).array
-
-    def motor_torque_jacobians(
-        self,
-        q: np.ndarray,
-        qd: np.ndarray,
-        qdd: np.ndarray,
-        options: DynamicsOptions | None = None,
-        *,
-        blocks: tuple[str, ...] = JACOBIAN_BLOCKS,
-        check: bool = True,
-        check_ranges: bool = True,
-        threads: int | None = None,
-    ) -> dict[str, np.ndarray]:
-        """Motor torques (N, 6) and their Jacobians: "q", "qd", "qdd" (N, 6, 6), "drive" (N, 6, 28).
-
-        ``blocks`` names the Jacobians wanted; the cheapest compiled kernels that hold them run:
-        the full Jacobian's when "q" is asked for, else the rates' ("qd", "qdd") and/or the
-        drive parameters' kernel.
-        """
-        out: dict[str, np.ndarray] = {}
-        for name, kernel_blocks in _jacobian_kernels(blocks):
-            result = self._dynamics(name, q, qd, qdd, options, check, check_ranges, threads).array
-            out |= _jacobian_blocks(result, kernel_blocks)
-        return out
-
-    def motor_torque_point_jacobians(
-        self,
-        q: np.ndarray,
-        qd: np.ndarray,
-        qdd: np.ndarray,
-        options: DynamicsOptions | None = None,
-        *,
-        check: bool = True,
-        check_ranges: bool = True,
-        threads: int | None = None,
-    ) -> dict[str, np.ndarray]:
-        """Motor torques (N, 6) and their Jacobian with respect to the points, "points" (N, 6, 24) in
-        :data:`~servosizer.model.parameters.POINT_PARAMETER_NAMES` order (N m per m): parametric code only."""
-        if not self.parametric:
-            raise InputError(
-                "the motor torques' Jacobian with respect to the points needs the parametric code "
-                "(Machine.load(..., parametric=True))",
-                field="parametric",
-            )
-        array = self._dynamics("motor_torques_jacobian_points", q, qd, qdd, options, check, check_ranges, threads).array
-        return {"torque": array[:, :6], "points": array[:, 6:].reshape(-1, 6, len(POINT_PARAMETER_NAMES))}
-
-    def task_torque_point_jacobians(
-        self,
-        pose: np.ndarray,
-        twist: np.ndarray,
-        twist_rate: np.ndarray,
-        options: DynamicsOptions | None = None,
-        *,
-        threads: int | None = None,
-    ) -> dict[str, np.ndarray]:
-        """For a TCP motion fixed in space (pose (N, 12), twist (v, omega) and its rate, world axes): the
-        motor torques "torque" (N, 6), "q" and "qd" (N, 6), "diagnostics" (N, 3: disc_alpha, disc_beta,
-        cond_wrist), "qdd" (N, 6), and the Jacobian of each but qdd with respect to the points through the inverse
-        kinematics, "d_torque", "d_q", "d_qd" (N, 6, 24), "d_diagnostics" (N, 3, 24) (parametric code only).
-        The samples are not checked: the caller has checked the motion (e.g. sized it)."""
-        if not self.parametric:
-            raise InputError("the task's point Jacobian needs the parametric code (Machine.load(..., parametric=True))")
-        pose = _as_samples(pose, 12, "pose")
-        twist = _as_samples(twist, 6, "twist")
-        twist_rate = _as_samples(twist_rate, 6, "twist_rate")
-        drive_block, friction_block = (options or DynamicsOptions()).input_blocks(self.model, pose.shape[0])
-        result = self._evaluate(
-            "task_torques_jacobian_points", pose, twist, twist_rate, drive_block, friction_block, threads=threads
-        )
-        differentiated = result.names.index("qdd_s1")  # the outputs before q̈ have a Jacobian, after it
-        start = differentiated + len(Q_NAMES)
-        jacobian = result.array[:, start:].reshape(-1, differentiated, len(POINT_PARAMETER_NAMES))
-        return {
-            "torque": result.vector("M", "123456"),
-            "q": result.vector("q_", Q_NAMES),
-            "qd": result.vector("qd_", Q_NAMES),
-            "diagnostics": result.vector("", ("disc_alpha", "disc_beta", "cond_wrist")),
-            "qdd": result.vector("qdd_", Q_NAMES),
-            "d_torque": jacobian[:, :6],
-            "d_q": jacobian[:, 6:12],
-            "d_qd": jacobian[:, 12:18],
-            "d_diagnostics": jacobian[:, 18:21],
-        }
-
-    def for_model(self, model: Model) -> Machine:
-        """The same parametric code evaluating another model of the architecture (no compile)."""
-        if not self.parametric:
-            raise InputError("only the parametric code evaluates another model; a baked library is one model's")
-        return Machine(model, self.library)
-
-    def with_points(self, points: np.ndarray) -> Machine:
-        """The parametric code with its ``points`` block replaced (24, POINT_PARAMETER_NAMES order) and the
-        model's other numbers kept: for derivatives and designs, which move the points off any one model
-        file (``self.model`` still describes the model the points came from)."""
-        if not self.parametric:
-            raise InputError("only the parametric code takes the points as inputs")
-        return Machine(self.model, self.library, {"points": points})
 
     def dynamics_per_drive(
         self,
@@ -503,7 +366,7 @@ class Machine(ForwardDynamics):
     ) -> Result:
         """(q, qd, qdd) from the serial joints (theta1, beta, alpha, th4, th5, th6) and their derivatives."""
         arrays = [
-            _as_samples(x, 6, n) for x, n in ((joints, "joints"), (joints_d, "joints_d"), (joints_dd, "joints_dd"))
+            as_samples(x, 6, n) for x, n in ((joints, "joints"), (joints_d, "joints_d"), (joints_dd, "joints_dd"))
         ]
         if check:
             for array, prefix in zip(arrays, ("", "jd_", "jdd_"), strict=True):

@@ -6,6 +6,7 @@ from collections.abc import Iterator, Mapping
 
 import numpy as np
 
+from ..io.errors import InputError
 from ..model.names import ROTATION_NAMES, XYZ
 
 
@@ -34,3 +35,13 @@ class Result(Mapping[str, np.ndarray]):
         """The (N, 3, 3) rotation stored as ``prefix + r11 … r33``."""
         flat = np.stack([self[prefix + name] for name in ROTATION_NAMES], axis=-1)
         return flat.reshape(*flat.shape[:-1], 3, 3)
+
+
+def as_samples(x: np.ndarray, width: int, name: str) -> np.ndarray:
+    """``x`` as float64 samples (N, width); one sample may come as a vector."""
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 1:
+        a = a[None, :]
+    if a.ndim != 2 or a.shape[1] != width:
+        raise InputError(f"{name} must have shape (N, {width}), got {np.shape(x)}")
+    return a

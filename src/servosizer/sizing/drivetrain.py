@@ -1,0 +1,148 @@
+"""What a sizing is made of: its options, a drive train, a candidate with its checks, an axis's
+selection and the sizing as a whole; parts pinned by the user."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..io.errors import InputError
+from ..runtime import DriveParameters, Friction
+from .catalog import Catalog
+from .check_result import CheckResult
+from .demand import TaskDynamics
+from .parts import Amplifier, Motor, Resistor
+from .response import Losses
+from .transmission import Transmission
+
+#: What each loss model means (said in the report).
+LOSS_MODELS = {
+    "preload": "the paper's preload friction Mt0 of each drive (eqs. 13-16); transmissions lossless",
+    "efficiency": "the paper's preload friction, and each catalog screw's and gearhead's published efficiency "
+    "as a power loss (torque through it / eta when driving, x eta when driven back; parts whose efficiency "
+    "is not published stay lossless)",
+}
+
+
+class SizingError(InputError):
+    """A selection that cannot be completed (e.g. it does not settle)."""
+
+
+@dataclass(frozen=True)
+class SizingOptions:
+    """Limits and model choices of a sizing run."""
+
+    inertia_ratio_max: float = 10.0
+    friction: Friction = field(default_factory=Friction.sign_rule)
+    max_iterations: int = 12
+    losses: Losses = "preload"
+
+    def __post_init__(self) -> None:
+        if not self.inertia_ratio_max > 0:
+            raise InputError(f"inertia_ratio_max must be > 0, got {self.inertia_ratio_max}")
+        if self.losses not in ("preload", "efficiency"):
+            raise InputError(f"losses must be 'preload' or 'efficiency', got {self.losses!r}")
+
+
+@dataclass(frozen=True)
+class Drivetrain:
+    """One axis's parts."""
+
+    motor: Motor
+    transmission: Transmission
+    amplifier: Amplifier | None = None
+    resistor: Resistor | None = None
+
+    def names(self) -> tuple[str, str, str | None, str | None]:
+        return (
+            self.motor.name,
+            self.transmission.name,
+            self.amplifier.name if self.amplifier else None,
+            self.resistor.name if self.resistor else None,
+        )
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A drive train tried on an axis: its checks on every task."""
+
+    drivetrain: Drivetrain
+    checks: dict[str, dict[str, CheckResult]]  # task name -> check -> result
+    screened: bool = False  # rejected at its first failing check: the later checks were not made
+
+    @property
+    def motor(self) -> Motor:
+        return self.drivetrain.motor
+
+    @property
+    def failures(self) -> list[tuple[str, CheckResult]]:
+        """(task, check) pairs that fail, advisory checks left out."""
+        return [
+            (task, result)
+            for task, results in self.checks.items()
+            for result in results.values()
+            if not result.passed and not result.advisory
+        ]
+
+    @property
+    def passed(self) -> bool:
+        return not self.failures
+
+    @property
+    def binding(self) -> tuple[str, CheckResult]:
+        """The deciding (task, check): the highest utilisation among the checks made, advisory ones left out."""
+        pairs = [
+            (task, result)
+            for task, results in self.checks.items()
+            for result in results.values()
+            if not result.advisory and result.checked
+        ]
+        return max(pairs, key=lambda pair: pair[1].utilisation)
+
+
+@dataclass(frozen=True)
+class AxisSelection:
+    axis: str
+    candidates: tuple[Candidate, ...]  # those tried, in order: the smaller ones that fail, the chosen, the next
+    options_count: int  # motor x transmission combinations the catalog offers this axis
+    chosen: Candidate | None
+    runner_up: Candidate | None  # the next passing candidate with a larger motor
+
+    @property
+    def rejected_smaller(self) -> list[Candidate]:
+        """Candidates before the chosen one, each failing at least one check."""
+        out = []
+        for candidate in self.candidates:
+            if candidate is self.chosen:
+                break
+            out.append(candidate)
+        return out
+
+
+@dataclass
+class Sizing:
+    selections: list[AxisSelection]
+    dynamics: list[TaskDynamics]  # with the chosen drive trains (torques with the chosen loss model)
+    drive: DriveParameters  # the drive parameters of the final evaluation
+    history: list[tuple]  # the choice after each iteration
+    catalog: Catalog
+    options: SizingOptions
+
+    @property
+    def complete(self) -> bool:
+        return all(s.chosen is not None for s in self.selections)
+
+
+def apply_drivetrains(base: DriveParameters, drivetrains: list[Drivetrain]) -> DriveParameters:
+    """``base`` with every axis's transmission and motor rotor applied."""
+    drive = base
+    for train in drivetrains:
+        drive = train.transmission.apply(drive, train.motor.rotor_inertia_kg_m2)
+    return drive
+
+
+@dataclass(frozen=True)
+class Pin:
+    """A part fixed on an axis by the user: the motor, the transmission (screw or gearhead), or both."""
+
+    motor: str | None = None
+    transmission: str | None = None

@@ -1,0 +1,160 @@
+"""The checks of candidate drive trains on one axis: the responses computed once per transmission,
+a candidate screened by its mechanical checks (cheapest first), then completed with the smallest
+amplifier and resistor that pass."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import replace
+
+from ..motion.task_motion import TaskMotion
+from ..runtime import DriveParameters, Machine
+from .catalog import Catalog
+from .check_result import AxisDemand, CheckResult
+from .drivetrain import Candidate, Drivetrain, Pin, SizingOptions
+from .kinds import CHECKS, report_order, stage_groups, transmission_options
+from .parts import Amplifier, Motor, Resistor
+from .registry import CheckContext
+from .response import AxisResponse, axis_responses, response_key
+from .transmission import Transmission
+
+
+class Evaluator:
+    """Checks of candidate drive trains on one axis, the responses cached per transmission."""
+
+    def __init__(
+        self,
+        machine: Machine,
+        tasks: list[TaskMotion],
+        catalog: Catalog,
+        options: SizingOptions,
+        drive: DriveParameters,
+        pinned: dict[int, Pin] | None = None,
+    ) -> None:
+        self.machine, self.tasks, self.catalog, self.options, self.drive = machine, tasks, catalog, options, drive
+        self.pinned = pinned or {}
+        self._responses: dict[tuple, list[AxisResponse]] = {}
+        self._last_demands: tuple[tuple, list[AxisDemand]] | None = None
+
+    def responses(self, transmission: Transmission) -> list[AxisResponse]:
+        """Every task's response with ``transmission``: computed once per lead or ratio and friction
+        (and evaluated at the rotor itself where the axis's motor is pinned: half the work). The
+        first call computes those of every transmission the axes may take, in one batch per task."""
+        if not self._responses:
+            self._compute_responses()
+        cached = self._responses[self._response_key(transmission)]
+        if cached[0].transmission == transmission:
+            return cached
+        return [replace(response, transmission=transmission) for response in cached]
+
+    def _response_key(self, transmission: Transmission) -> tuple:
+        pin = self.pinned.get(transmission.axis, Pin())
+        rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
+        return (*response_key(transmission), rotor)
+
+    def _compute_responses(self) -> None:
+        wanted: dict[tuple, tuple[Transmission, float | None]] = {}
+        for axis in range(6):
+            for transmission in self.transmissions(axis):
+                key = self._response_key(transmission)
+                wanted.setdefault(key, (transmission, key[-1]))
+        requests = list(wanted.values())
+        per_task = [
+            axis_responses(self.machine, task, self.drive, requests, self.options.friction) for task in self.tasks
+        ]
+        for k, key in enumerate(wanted):
+            self._responses[key] = [responses[k] for responses in per_task]
+
+    def demands(self, motor: Motor, transmission: Transmission) -> list[AxisDemand]:
+        """Every task's demand on ``motor`` with ``transmission`` (the last pair's kept: a candidate asks twice)."""
+        key = (motor.name, transmission.axis, transmission.name)
+        if self._last_demands is None or self._last_demands[0] != key:
+            demands = [r.demand(motor.rotor_inertia_kg_m2, self.options.losses) for r in self.responses(transmission)]
+            self._last_demands = (key, demands)
+        return self._last_demands[1]
+
+    def contexts(
+        self,
+        motor: Motor,
+        transmission: Transmission,
+        amplifier: Amplifier | None = None,
+        resistor: Resistor | None = None,
+    ) -> list[CheckContext]:
+        """What the checks of this drive train see on each task."""
+        drives, ratio_max = self.machine.model.spec.drives, self.options.inertia_ratio_max
+        has_amplifiers = bool(self.catalog.amplifiers)
+        return [
+            CheckContext(motor, transmission, demand, response, drives, ratio_max, amplifier, resistor, has_amplifiers)
+            for response, demand in zip(self.responses(transmission), self.demands(motor, transmission), strict=True)
+        ]
+
+    def mechanical_checks(
+        self, motor: Motor, transmission: Transmission, screen: bool = False
+    ) -> tuple[dict[str, dict[str, CheckResult]], bool]:
+        """Motor and transmission checks on every task, and whether all were made.
+
+        ``screen``: stop after the first group of checks (cheapest first) that fails on some task:
+        the candidate is rejected, and the checks not made are not needed to know it.
+        """
+        contexts = self.contexts(motor, transmission)
+        out: dict[str, dict[str, CheckResult]] = {c.task.name: {} for c in contexts}
+        for group in stage_groups("mechanical"):
+            for context in contexts:
+                out[context.task.name] |= {check.name: check.run(context) for check in group}
+            if screen and any(not results[c.name].passed for results in out.values() for c in group):
+                return out, False
+        return out, True
+
+    def electrical_checks(
+        self, motor: Motor, transmission: Transmission, amplifier: Amplifier | None, resistor: Resistor | None
+    ) -> dict[str, dict[str, CheckResult]]:
+        """The checks made with the amplifier and resistor (regeneration, amplifier current, braking) on every task."""
+        checks = [check for group in stage_groups("electrical") for check in group]
+        return {
+            context.task.name: {check.name: check.run(context) for check in checks}
+            for context in self.contexts(motor, transmission, amplifier, resistor)
+        }
+
+    def candidate(self, motor: Motor, transmission: Transmission) -> Candidate:
+        """The drive train of ``motor`` on ``transmission`` with the smallest amplifier and resistor that pass.
+
+        A candidate that fails a motor or transmission check is screened: its checks stop at the
+        first failing one (:attr:`Candidate.screened`).
+        """
+        mechanical, complete = self.mechanical_checks(motor, transmission, screen=True)
+        if not complete:
+            return Candidate(Drivetrain(motor, transmission), mechanical, screened=True)
+        last: Candidate | None = None
+        for amplifier in self.catalog.amplifiers_for(motor) or (None,):
+            for resistor in (None, *self.catalog.resistors) if amplifier is not None else (None,):
+                electrical = self.electrical_checks(motor, transmission, amplifier, resistor)
+                checks = {task: report_order(mechanical[task] | electrical[task]) for task in mechanical}
+                last = Candidate(Drivetrain(motor, transmission, amplifier, resistor), checks)  # type: ignore[arg-type]
+                if last.passed:
+                    return last
+                if any(
+                    not r.passed and not _about_resistor(r) for results in electrical.values() for r in results.values()
+                ):
+                    break  # the amplifier fails on current: no resistor helps, a larger amplifier may
+        assert last is not None
+        return last
+
+    def transmissions(self, axis: int) -> list[Transmission]:
+        """The transmissions the catalog offers ``axis`` (within its pin), in the documented order."""
+        pin = self.pinned.get(axis, Pin())
+        options = sorted(transmission_options(self.machine.model, self.catalog, axis), key=Transmission.sort_key)
+        return [t for t in options if pin.transmission is None or t.name == pin.transmission]
+
+    def combinations(self, axis: int) -> Iterator[tuple[Motor, Transmission]]:
+        """Every motor x transmission the catalog offers ``axis`` (within its pins), in the documented order."""
+        pin = self.pinned.get(axis, Pin())
+        transmissions = self.transmissions(axis)
+        for motor in self.catalog.motors:
+            if pin.motor is None or motor.name == pin.motor:
+                for transmission in transmissions:
+                    yield motor, transmission
+
+
+def _about_resistor(result: CheckResult) -> bool:
+    """Whether a result judges the braking resistor (another resistor may pass it)."""
+    return CHECKS[result.check].family == "resistor"
