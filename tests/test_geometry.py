@@ -18,15 +18,8 @@ from servosizer.runtime import DynamicsOptions, Machine
 from servosizer.sizing.catalog import load_catalog
 from servosizer.sizing.check_result import rms, time_average
 from servosizer.sizing.selection import study_motors
-from servosizer.studies.optimize.geometry import (
-    CONSTRAINTS,
-    DEFAULT_FREE,
-    GeometryError,
-    GeometryProblem,
-    displacement_bounds,
-    free_directions,
-    tcp_tasks,
-)
+from servosizer.studies.optimize.design_space import DEFAULT_FREE, GeometryError, displacement_bounds, free_directions
+from servosizer.studies.optimize.geometry import CONSTRAINTS, GeometryProblem, tcp_tasks
 
 from .conftest import SIZE_FUNCTIONS
 

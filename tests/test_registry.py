@@ -41,8 +41,17 @@ def with_check(monkeypatch):
 def test_a_declared_check_reaches_the_selection_the_summary_the_report_and_the_table(machine, with_check):
     tasks = task_motions(machine, load_tasks(None))
     catalog = load_catalog(None)
-    with_check(Check("speed_cap", "motor speed vs a cap of 250 rad/s", "speed cap", "motor", "mechanical", 2,
-                     _peak_speed_below(250.0)))
+    with_check(
+        Check(
+            "speed_cap",
+            "motor speed vs a cap of 250 rad/s",
+            "speed cap",
+            "motor",
+            "mechanical",
+            2,
+            _peak_speed_below(250.0),
+        )
+    )
     sizing = select_drivetrains(machine, tasks, catalog)
     summary = summary_dict(sizing, machine, Sources("model", "tasks", "catalog"))
     assert summary["checks"]["speed_cap"] == "motor speed vs a cap of 250 rad/s"

@@ -14,7 +14,8 @@ from servosizer.motion.path import first_linear_move
 from servosizer.report.bundle import batch_files, optimization_files, simulation_files
 from servosizer.runtime import Friction
 from servosizer.sizing.selection import study_motors
-from servosizer.studies.optimize.geometry import DEFAULT_FREE, FREE_COORDINATES, GeometryError, geometry_study
+from servosizer.studies.optimize.design_space import DEFAULT_FREE, FREE_COORDINATES, GeometryError
+from servosizer.studies.optimize.geometry import geometry_study
 from servosizer.studies.optimize.jerk_limited import DEFAULT_MAX_JERK_M_S3
 from servosizer.studies.optimize.studies import design_study, timing_study
 from servosizer.studies.optimize.timing import OptimizationError

@@ -15,11 +15,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import (
-    Field,
-    field_validator,
-    model_validator,
-)
+from pydantic import Field, field_validator, model_validator
 
 from ..io.errors import InputError
 from ..io.toml_input import StrictModel, parse_toml, read_text, validate

@@ -36,28 +36,10 @@ from servosizer.runtime.library import load_parametric_library
 from servosizer.sizing.catalog import Catalog, Motor
 from servosizer.sizing.selection import Sizing, select_drivetrains
 
-from ...io.errors import InputError
+from .design_space import GeometryError, displacement_bounds, free_directions
 from .nlp import KernelFunction, solve_nlp
 from .utilisation import motor_terms, soft_max
 
-#: Each point's free coordinates: (label, {coordinate: share}) — a coordinate tied to it by the
-#: architecture moves with it (A's x moves B's and P's x; D's x moves P's x back).
-FREE_COORDINATES: dict[str, list[tuple[str, dict[str, float]]]] = {
-    "E": [("E_x", {"E_x": 1.0}), ("E_y", {"E_y": 1.0}), ("E_z", {"E_z": 1.0, "L_z": 1.0})],
-    "L": [("L_x", {"L_x": 1.0}), ("L_y", {"L_y": 1.0})],
-    "A": [
-        ("A_x", {"A_x": 1.0, "B_x": 1.0, "PO_x": 1.0}),
-        ("A_y", {"A_y": 1.0}),
-        ("A_z", {"A_z": 1.0, "B_z": 1.0}),
-    ],
-    "B": [("B_y", {"B_y": 1.0})],
-    "D": [("D_x", {"D_x": 1.0, "PO_x": -1.0}), ("D_y", {"D_y": 1.0}), ("D_z", {"D_z": 1.0})],
-    "P": [("PO_y", {"PO_y": 1.0}), ("PO_z", {"PO_z": 1.0})],
-    "W": [("WO_x", {"WO_x": 1.0}), ("WO_y", {"WO_y": 1.0}), ("WO_z", {"WO_z": 1.0})],
-}
-DEFAULT_FREE = ("E", "A", "B", "P")
-#: The default bound of every free coordinate's displacement (m).
-DEFAULT_HALF_WIDTH_M = 0.05
 #: Constraint names, in the order of :meth:`GeometryProblem.evaluate`'s outputs after the objective.
 CONSTRAINTS = (
     *(f"peak_{m}" for m in MOTOR_NAMES),
@@ -73,10 +55,6 @@ CONSTRAINTS = (
 OBJECTIVE = "summed RMS utilisation of the given motors (RMS over S1 at the mean speed), mean over the tasks"
 #: The discriminants must stay above this (reach with a margin).
 REACH_MARGIN = 1e-4
-
-
-class GeometryError(InputError):
-    """A geometry study that cannot be set up (bad free points or bounds)."""
 
 
 @dataclass(frozen=True)
@@ -102,55 +80,6 @@ def tcp_tasks(machine: Machine, tasks: list[TaskMotion]) -> list[TcpTask]:
         rate = np.column_stack([motion[f"payload.{k}_{a}"] for k in ("a", "omegad") for a in "xyz"])
         out.append(TcpTask(task.name, task.t, pose, twist, rate, task.payload_kg))
     return out
-
-
-def free_directions(free: list[str]) -> tuple[list[str], np.ndarray]:
-    """The free coordinates' labels and their directions in the 24 point coordinates (24, n)."""
-    unknown = [name for name in free if name not in FREE_COORDINATES]
-    if unknown:
-        raise GeometryError(
-            f"no point {', '.join(unknown)}; the points are {', '.join(FREE_COORDINATES)}", field="free"
-        )
-    labels, columns = [], []
-    for name in dict.fromkeys(free):
-        for label, shares in FREE_COORDINATES[name]:
-            column = np.zeros(len(POINT_PARAMETER_NAMES))
-            for coordinate, share in shares.items():
-                column[POINT_PARAMETER_NAMES.index(coordinate)] = share
-            labels.append(label)
-            columns.append(column)
-    return labels, np.column_stack(columns)
-
-
-def _point_of(label: str) -> str:
-    """The point a free coordinate belongs to: "A" for "A_x", "P" for "PO_y"."""
-    prefix = label.split("_")[0]
-    return "P" if prefix == "PO" else prefix
-
-
-def displacement_bounds(labels: list[str], bounds: dict[str, object] | None) -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper displacement of each free coordinate (m): ``bounds`` maps a point ("A": half
-    width) or a coordinate ("A_x": half width or [low, high]) to its range; the default ±5 cm."""
-    bounds = bounds or {}
-    known = set(labels) | {_point_of(label) for label in labels}
-    unknown = sorted(set(bounds) - known)
-    if unknown:
-        raise GeometryError(f"bounds: {', '.join(unknown)} is not a free point or coordinate ({', '.join(labels)})")
-    lower, upper = [], []
-    for label in labels:
-        point = _point_of(label)
-        value = bounds.get(label, bounds.get(point, DEFAULT_HALF_WIDTH_M))
-        if isinstance(value, int | float):
-            low, high = -float(value), float(value)
-        elif isinstance(value, list) and len(value) == 2 and all(isinstance(v, int | float) for v in value):
-            low, high = float(value[0]), float(value[1])
-        else:
-            raise GeometryError(f"bounds.{label}: a half width (m) or [low, high] (m), got {value!r}")
-        if not (math.isfinite(low) and math.isfinite(high) and low <= 0.0 <= high and low < high):
-            raise GeometryError(f"bounds.{label}: [{low}, {high}] must be finite and contain 0 (the start)")
-        lower.append(low)
-        upper.append(high)
-    return np.array(lower), np.array(upper)
 
 
 @dataclass
