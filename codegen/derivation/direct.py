@@ -44,25 +44,8 @@ class DirectKinematics:
     accelerations: dict[str, sp.Expr]
 
 
-def derive_direct(model: Model, parametric: bool = False) -> DirectKinematics:
-    """Derive the direct kinematics, every body's frame, and the passive joints' rates and accelerations."""
-    chain = Chain(parametric)
-    branches = branch_signs(chain, model)
-    prm = arm_parameters(chain, model)
-    q, qd, qdd = chain.motion_inputs(Q_NAMES, "qd", "qdd")
-    s1, s2, s3 = q[0], q[1], q[2]
-
-    # Positions: the lever, the triangle, the outrigger, the carrier and the rods, actuator 1.
-    column = lever.lever_position(chain, prm, s1, branches.theta1)
-    R_C = rot_z(column.c_theta1, column.s_theta1)
-    tri = triangle.triangle_position(chain, prm, s2, s3, branches.trilateration)
-    v = tri.P_C - prm.D
-    arm = outrigger.outrigger_angles(chain, prm.P_O, v, branches.alpha_from_p)
-    vA, cpsi, spsi = outrigger.carrier_angle(chain, prm, tri.P_C, branches.psi)
-    rods = triangle.rod_angles(chain, vA, cpsi, spsi, tri.d_ab, s2, s3)
-    actuator1 = lever.lever_actuator(chain, prm, R_C, s1)
-
-    # Rotations (world axes), then the origins.
+def _frames(chain: Chain, prm, q, R_C, arm, cpsi, spsi, rods, actuator1, P_C) -> tuple[dict, dict, dict]:
+    """Every body's rotation (world axes), the points' world positions, and the wrist's cos and sin."""
     R_C = chain.let_matrix("R_C", R_C)
     R_Y = chain.let_matrix("R_Y", R_C * rot_z(arm.c_beta, arm.s_beta))
     R_O = chain.let_matrix("R_O", R_Y * rot_y(arm.c_alpha, -arm.s_alpha))
@@ -90,10 +73,34 @@ def derive_direct(model: Model, parametric: bool = False) -> DirectKinematics:
     D_w = chain.let_matrix("D_w", R_C * prm.D)
     A_w = chain.let_matrix("A_w", R_C * prm.A)
     B_w = chain.let_matrix("B_w", R_C * prm.B)
-    P_w = chain.let_matrix("P_w", R_C * tri.P_C)
+    P_w = chain.let_matrix("P_w", R_C * P_C)
     W_w = chain.let_matrix("W_w", D_w + R_O * prm.W_O)
     TCP_w = chain.let_matrix("TCP_w", W_w + R_6 * prm.TCP)
     origins = {"D": D_w, "A": A_w, "B": B_w, "P": P_w, "W": W_w, "TCP": TCP_w}
+    return rotations, origins, wrist_cos_sin
+
+
+def derive_direct(model: Model, parametric: bool = False) -> DirectKinematics:
+    """Derive the direct kinematics, every body's frame, and the passive joints' rates and accelerations."""
+    chain = Chain(parametric)
+    branches = branch_signs(chain, model)
+    prm = arm_parameters(chain, model)
+    q, qd, qdd = chain.motion_inputs(Q_NAMES, "qd", "qdd")
+    s1, s2, s3 = q[0], q[1], q[2]
+
+    # Positions: the lever, the triangle, the outrigger, the carrier and the rods, actuator 1.
+    column = lever.lever_position(chain, prm, s1, branches.theta1)
+    R_C = rot_z(column.c_theta1, column.s_theta1)
+    tri = triangle.triangle_position(chain, prm, s2, s3, branches.trilateration)
+    v = tri.P_C - prm.D
+    arm = outrigger.outrigger_angles(chain, prm.P_O, v, branches.alpha_from_p)
+    vA, cpsi, spsi = outrigger.carrier_angle(chain, prm, tri.P_C, branches.psi)
+    rods = triangle.rod_angles(chain, vA, cpsi, spsi, tri.d_ab, s2, s3)
+    actuator1 = lever.lever_actuator(chain, prm, R_C, s1)
+
+    # Rotations (world axes), then the origins.
+    rotations, origins, wrist_cos_sin = _frames(chain, prm, q, R_C, arm, cpsi, spsi, rods, actuator1, tri.P_C)
+    TCP_w, R_6 = origins["TCP"], rotations["link6"]
 
     # The loop Jacobian, then the joints' rates and accelerations from the loops' velocity and
     # acceleration equations (linear in the unknowns; their matrices are the loop Jacobian).

@@ -6,7 +6,6 @@ from typing import Any
 
 import click
 from rich.console import Console
-from rich.table import Table as RichTable
 
 from servosizer.io.errors import InputError
 from servosizer.io.toml_input import read_toml
@@ -37,6 +36,7 @@ from .options import (
     out_dir_option,
     task_option,
 )
+from .printing import print_optimization, print_simulation
 
 
 @click.command(name="simulate")
@@ -147,19 +147,10 @@ def simulate_command(
     gains = Gains(bandwidth_hz, damping)
     settings = IntegratorSettings(method=method, rtol=rtol)
     friction = Friction.from_speed_scale(friction_speed_scale, zero_means="off")
-    try:
-        loop = ControlSettings(
-            discrete=control == "discrete",
-            sample_rate_hz=sample_rate_hz,
-            delay_samples=delay_samples,
-            current_loop_hz=current_loop_hz,
-        )
-    except InputError as error:
-        raise click.UsageError(str(error)) from None
-    if batch_path is not None and engine != "compiled":
-        raise click.UsageError("--batch runs on the compiled engine: drop --engine scipy")
-    if substeps is not None and engine != "compiled":
-        raise click.UsageError("--substeps sets the compiled engine's step: drop --engine scipy")
+    loop = _control_settings(control, sample_rate_hz, delay_samples, current_loop_hz)
+    if engine != "compiled" and (batch_path is not None or substeps is not None):
+        which = "--batch runs on" if batch_path is not None else "--substeps sets the step of"
+        raise click.UsageError(f"{which} the compiled engine: drop --engine scipy")
 
     def body(study: Study) -> tuple[dict[str, bytes], dict[str, Any]]:
         by_name = {m.name: m for m in study.catalog.motors}
@@ -174,24 +165,12 @@ def simulate_command(
             sources = {**study.sources(motors_from), "cases": str(batch_path)}
             described = {**loop.describe(), "substeps": substeps or "automatic", "friction": friction.describe()}
             return batch_files(table, study.machine, sources, described)
+        settings_of_run = {"controller": controller, "gains": gains, "drive": drive, "friction": friction}
+        settings_of_run |= {"engine": engine, "control": loop, "integrator": settings, "substeps": substeps}
         results = []
         for task in study.tasks:
             study.say(f"simulating {task.name} ({task.duration_s:.2f} s, {engine} engine)")
-            results.append(
-                simulate(
-                    study.machine,
-                    task,
-                    chosen,
-                    controller=controller,
-                    gains=gains,
-                    drive=drive,
-                    friction=friction,
-                    engine=engine,
-                    control=loop,
-                    integrator=settings,
-                    substeps=substeps,
-                )
-            )
+            results.append(simulate(study.machine, task, chosen, **settings_of_run))
         study.say("drawing figures")
         return simulation_files(results, study.machine, study.sources(motors_from), drive)
 
@@ -200,28 +179,8 @@ def simulate_command(
     target, summary = run_study(
         *inputs, body, max_samples=max_samples, command="simulate", errors=errors, parametric=parametric
     )
-    out = Console()
-    if batch_path is not None:
-        failed = summary["failed_cases"]
-        out.print(
-            f"{summary['cases']} cases × {summary['simulated_s_per_case']:.2f} simulated s in "
-            f"{summary['wall_time_s']:.2f} s; {len(failed)} left the workspace"
-        )
-        out.print(f"report: {target / 'report.html'} (batch.parquet, summary.json beside it)")
-        return
-    table = RichTable(title=f"simulation: {controller}, {bandwidth_hz:g} Hz, {engine} engine", title_justify="left")
-    for column in ("task", "TCP err peak mm", "TCP err RMS mm", "saturated s (M1..M6)", "sim s / wall s"):
-        table.add_column(column, justify="left" if column == "task" else "right")
-    for record in summary["tasks"]:
-        table.add_row(
-            record["task"],
-            f"{1e3 * record['tcp_error_peak_m']:.3g}",
-            f"{1e3 * record['tcp_error_rms_m']:.3g}",
-            " ".join(f"{m['saturation_time_s']:.2f}" for m in record["motors"].values()),
-            f"{record['simulated_s_per_wall_s']:.2f}",
-        )
-    out.print(table)
-    out.print(f"report: {target / 'report.html'} (summary.json, samples.csv, figures/ beside it)")
+    title = f"simulation: {controller}, {bandwidth_hz:g} Hz, {engine} engine"
+    print_simulation(Console(), summary, target, title, batch=batch_path is not None)
 
 
 @click.command()
@@ -350,44 +309,19 @@ def optimize(
     target, summary = run_study(
         *inputs, body, max_samples=max_samples, command="optimize", errors=errors, parametric=parametric
     )
-    out = Console()
-    if summary["timing"]:
-        t = summary["timing"]
-        out.print(
-            f"[bold]timing[/] ({', '.join(t['motors'])}): as given {t['given']['duration_s']:.3f} s, "
-            f"fastest triangle {t['triangular']['duration_s']:.3f} s, "
-            f"trapezoid {t['trapezoidal']['duration_s']:.3f} s, "
-            f"time-optimal {t['time_optimal']['duration_s']:.3f} s with the path jerk within "
-            f"{t['time_optimal']['max_jerk_m_s3']:g} m/s³ ({100 * t['time_optimal_gain_over_best_profile']:+.1f} % "
-            f"against the best profile; {t['time_optimal_unlimited_jerk']['duration_s']:.3f} s with the acceleration "
-            "stepping at every node); grid best "
-            f"{t['grid_search']['best_duration_s']:.3f} s"
-        )
-    if summary["drives"]:
-        d = summary["drives"]
-        out.print(
-            f"[bold]drives[/]: summed RMS utilisation {d['start']['value']:.3f} -> {d['continuous']['value']:.3f} "
-            f"(continuous) -> {d['snapped']['value']:.3f} (snapped: leads "
-            f"{', '.join(f'{v:g}' for v in d['snapped']['design']['leads_mm'])} mm, wrist ratios "
-            f"{', '.join(f'{v:.0f}' for v in d['snapped']['design']['wrist_first_stage_ratios'])}); motors "
-            f"{', '.join(d['motors_before'])} -> {', '.join(str(m) for m in d['motors_after_with_snapped_design'])}"
-        )
-    if summary.get("geometry"):
-        g = summary["geometry"]
-        power = g["total_rated_power_w"]
-        out.print(
-            f"[bold]geometry[/] ({', '.join(g['free'])} free): summed RMS utilisation {g['start']['objective']:.3f} -> "
-            f"{g['optimum']['objective']:.3f} ({100 * g['improvement']:.1f} % lower; random search of "
-            f"{g['random_search']['budget']}: {_objective(g['random_search']['best_objective'])}); total rated power "
-            f"{power['start']} W -> {power['optimum']} W after re-selection; "
-            f"binding: {', '.join(g['binding']) or 'none'}"
-        )
-        out.print(
-            f"the optimised model: {target / 'model.toml'}; its own code: servosizer generate --model "
-            f"{target / 'model.toml'}"
-        )
-    out.print(f"report: {target / 'report.html'} (summary.json, figures/ beside it)")
+    print_optimization(Console(), summary, target)
 
 
-def _objective(value: float | None) -> str:
-    return "none feasible" if value is None else f"{value:.3f}"
+def _control_settings(
+    control: str, sample_rate_hz: float, delay_samples: int, current_loop_hz: float | None
+) -> ControlSettings:
+    """The drive's loop as the options give it; a contradiction is a usage error."""
+    try:
+        return ControlSettings(
+            discrete=control == "discrete",
+            sample_rate_hz=sample_rate_hz,
+            delay_samples=delay_samples,
+            current_loop_hz=current_loop_hz,
+        )
+    except InputError as error:
+        raise click.UsageError(str(error)) from None

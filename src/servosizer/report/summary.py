@@ -120,6 +120,59 @@ def drive_record(drive: DriveParameters) -> dict[str, Any]:
     }
 
 
+def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
+    """One axis of the summary: its drive train and figures, every check on every task, what was rejected."""
+    selection = sizing.selections[axis]
+    chosen, runner_up = selection.chosen, selection.runner_up
+    record: dict[str, Any] = {
+        "motor": chosen.motor.name if chosen else None,
+        "runner_up": runner_up.motor.name if runner_up else None,
+        **axis_figures(sizing.dynamics, axis),
+    }
+    if chosen is not None:
+        task, binding = chosen.binding
+        record["rotor_inertia_kg_m2"] = chosen.motor.rotor_inertia_kg_m2
+        record["rated_power_w"] = chosen.motor.rated_power_w
+        record["drivetrain"] = drivetrain_record(chosen.drivetrain)
+        record["binding"] = {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
+        worst = worst_checks(chosen)
+        record["margins"] = {
+            check: _finite(worst[check][1].margin) if worst[check][1].checked else None for check in CHECKS
+        }
+        record["not_checked"] = {check: worst[check][1].detail for check in CHECKS if not worst[check][1].checked}
+        record["checks"] = {
+            task: {check: check_record(result) for check, result in results.items()}
+            for task, results in chosen.checks.items()
+        }
+    else:
+        largest = selection.candidates[-1]
+        record["drivetrain"] = None
+        record["rated_power_w"] = None
+        record["binding"] = None
+        record["margins"] = None
+        record["checks"] = None
+        record["no_motor_passes"] = [
+            {
+                "motor": largest.motor.name,
+                "task": task,
+                "check": result.check,
+                "utilisation": _finite(result.utilisation),
+            }
+            for task, result in largest.failures
+        ]
+    record["rejected_smaller"] = [
+        {
+            "motor": candidate.motor.name,
+            "transmission": candidate.drivetrain.transmission.name,
+            "fails": sorted({result.check for _, result in candidate.failures}),
+            "screened": candidate.screened,
+        }
+        for candidate in selection.rejected_smaller
+    ]
+    record["combinations"] = selection.options_count
+    return record
+
+
 def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str, Any]:
     """The sizing summary as plain JSON data (:func:`sizing_summary`)."""
     return summary_record(sizing_summary(sizing, machine, sources))
@@ -127,56 +180,7 @@ def summary_dict(sizing: Sizing, machine: Machine, sources: Sources) -> dict[str
 
 def sizing_summary(sizing: Sizing, machine: Machine, sources: Sources) -> SizingSummary:
     """Everything a script needs from a sizing run (SI units, names carry them), validated as it is built."""
-    axes: dict[str, Any] = {}
-    for axis, selection in enumerate(sizing.selections):
-        chosen, runner_up = selection.chosen, selection.runner_up
-        record: dict[str, Any] = {
-            "motor": chosen.motor.name if chosen else None,
-            "runner_up": runner_up.motor.name if runner_up else None,
-            **axis_figures(sizing.dynamics, axis),
-        }
-        if chosen is not None:
-            task, binding = chosen.binding
-            record["rotor_inertia_kg_m2"] = chosen.motor.rotor_inertia_kg_m2
-            record["rated_power_w"] = chosen.motor.rated_power_w
-            record["drivetrain"] = drivetrain_record(chosen.drivetrain)
-            record["binding"] = {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
-            worst = worst_checks(chosen)
-            record["margins"] = {
-                check: _finite(worst[check][1].margin) if worst[check][1].checked else None for check in CHECKS
-            }
-            record["not_checked"] = {check: worst[check][1].detail for check in CHECKS if not worst[check][1].checked}
-            record["checks"] = {
-                task: {check: check_record(result) for check, result in results.items()}
-                for task, results in chosen.checks.items()
-            }
-        else:
-            largest = selection.candidates[-1]
-            record["drivetrain"] = None
-            record["rated_power_w"] = None
-            record["binding"] = None
-            record["margins"] = None
-            record["checks"] = None
-            record["no_motor_passes"] = [
-                {
-                    "motor": largest.motor.name,
-                    "task": task,
-                    "check": result.check,
-                    "utilisation": _finite(result.utilisation),
-                }
-                for task, result in largest.failures
-            ]
-        record["rejected_smaller"] = [
-            {
-                "motor": candidate.motor.name,
-                "transmission": candidate.drivetrain.transmission.name,
-                "fails": sorted({result.check for _, result in candidate.failures}),
-                "screened": candidate.screened,
-            }
-            for candidate in selection.rejected_smaller
-        ]
-        record["combinations"] = selection.options_count
-        axes[selection.axis] = record
+    axes = {selection.axis: axis_record(sizing, axis) for axis, selection in enumerate(sizing.selections)}
     return SizingSummary.model_validate(
         {
             "servosizer_version": __version__,

@@ -215,7 +215,33 @@ def simulate(
         )
     if engine != "scipy":
         raise InputError(f"engine must be 'compiled' or 'scipy', got {engine!r}")
-    integrator = integrator or IntegratorSettings()
+    return _simulate_scipy(
+        machine,
+        task,
+        motors,
+        controller,
+        gains,
+        drive,
+        friction,
+        control,
+        integrator or IntegratorSettings(),
+        sample_times,
+    )
+
+
+def _simulate_scipy(
+    machine: Machine,
+    task: TaskMotion,
+    motors: list[Motor],
+    controller: str,
+    gains: Gains,
+    drive: DriveParameters,
+    friction: Friction,
+    control: ControlSettings,
+    integrator: IntegratorSettings,
+    sample_times: np.ndarray | None,
+) -> SimulationResult:
+    """The reference engine: scipy's adaptive solver, the sampled loop integrated period by period."""
     reference = Reference.from_task(task)
     q0, qd0, _ = reference(reference.t[0])
     model = PlantModel(machine, drive, friction)
@@ -223,6 +249,7 @@ def simulate(
     plant = _Plant(model, reference, made, motors)
     atol = np.concatenate([np.full(6, integrator.atol_m), np.full(6, integrator.atol_rate)])
     span = (reference.t[0], reference.t[-1])
+    held_at = lag_at = None
     started = time.perf_counter()
     if control.discrete:
         t = tick_times(*span, control.period_s)
@@ -236,6 +263,47 @@ def simulate(
         )
     wall = time.perf_counter() - started
     q, qd = states[:, :6], states[:, 6:]
+    return _result(
+        machine,
+        task,
+        motors,
+        plant,
+        made,
+        reference,
+        t,
+        q,
+        qd,
+        held_at,
+        lag_at,
+        control,
+        friction,
+        integrator,
+        evaluations,
+        jacobians,
+        wall,
+    )
+
+
+def _result(
+    machine: Machine,
+    task: TaskMotion,
+    motors: list[Motor],
+    plant: _Plant,
+    made: Controller,
+    reference: Reference,
+    t: np.ndarray,
+    q: np.ndarray,
+    qd: np.ndarray,
+    held_at: np.ndarray | None,
+    lag_at: np.ndarray | None,
+    control: ControlSettings,
+    friction: Friction,
+    integrator: IntegratorSettings,
+    evaluations: int,
+    jacobians: int,
+    wall: float,
+) -> SimulationResult:
+    """The samples of a scipy run: the reference, the commanded, applied and limiting torques, the errors."""
     references = [reference(ti) for ti in t]
     q_ref = np.array([r[0] for r in references])
     qd_ref = np.array([r[1] for r in references])
