@@ -56,7 +56,7 @@ def energy_and_rate(
         axis = poses.rotation(f"{carrier}.")[:, :, column]
         spin = np.sum(axis * motion.vector(f"{carrier}.omega_"), axis=1) + wm[:, i]
         spin_rate = np.sum(axis * motion.vector(f"{carrier}.omegad_"), axis=1) + wdm[:, i]
-        rotor_inertia = drive.rotor_inertia_kg_m2[i]
+        rotor_inertia = drive.shaft_inertia_kg_m2[i]
         energy += 0.5 * rotor_inertia * spin**2
         rate += rotor_inertia * spin * spin_rate
     return energy, rate

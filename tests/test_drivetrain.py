@@ -256,7 +256,7 @@ def test_the_chosen_parts_are_the_drive_parameters(machine, sizing):
     for axis, selection in enumerate(sizing.selections):
         train = selection.chosen.drivetrain
         expected = train.transmission.inertia_kg_m2 + train.motor.rotor_inertia_kg_m2
-        assert sizing.drive.rotor_inertia_kg_m2[axis] == pytest.approx(expected, rel=1e-15)
+        assert sizing.drive.shaft_inertia_kg_m2[axis] == pytest.approx(expected, rel=1e-15)
         if axis < 3:
             assert sizing.drive.lead_m[axis] == train.transmission.part.lead_m
         else:

@@ -132,7 +132,7 @@ def test_fP_by_the_equilibrium_of_the_outrigger_with_its_wrist(machine: Machine)
         axis = poses.rotation(f"{carrier}.")[:, :, column]
         w, wd = motion.vector(f"{carrier}.omega_"), motion.vector(f"{carrier}.omegad_")
         spin = np.sum(axis * w, axis=1) + wm[:, i]
-        J = drive.rotor_inertia_kg_m2[i]
+        J = drive.shaft_inertia_kg_m2[i]
         rotor[i] = J * ((np.sum(axis * wd, axis=1) + wdm[:, i])[:, None] * axis + spin[:, None] * np.cross(w, axis))
 
     def about(names: list[str], point: np.ndarray) -> np.ndarray:
@@ -182,7 +182,7 @@ def test_virtual_power_gives_the_same_motor_torques(machine: Machine) -> None:
     for i, (carrier, column) in enumerate(ROTORS):
         axis = poses.rotation(f"{carrier}.")[:, :, column]
         w, wd = motion.vector(f"{carrier}.omega_"), motion.vector(f"{carrier}.omegad_")
-        J = drive.rotor_inertia_kg_m2[i]
+        J = drive.shaft_inertia_kg_m2[i]
         spin = np.sum(axis * w, axis=1) + wm[:, i]
         dH = J * ((np.sum(axis * wd, axis=1) + wdm[:, i])[:, None] * axis + spin[:, None] * np.cross(w, axis))
         for k in range(6):
@@ -262,7 +262,7 @@ def test_one_batch_per_drive_equals_separate_calls(machine: Machine) -> None:
     base = DriveParameters.from_model(machine.model)
     drives = [
         base,
-        base.with_(lead_m=(0.01, 0.02, 0.005), rotor_inertia_kg_m2=(1e-4, 2e-4, 0.0, 1e-5, 0.0, 3e-5)),
+        base.with_(lead_m=(0.01, 0.02, 0.005), shaft_inertia_kg_m2=(1e-4, 2e-4, 0.0, 1e-5, 0.0, 3e-5)),
         base,
         base.with_(friction_torque_nm=(0.5, 0.0, 0.1, 0.2, 0.0, 0.05)),
     ]
@@ -291,7 +291,7 @@ def test_paper_form_differs_by_exactly_the_dropped_terms(machine: Machine) -> No
     g = np.array(machine.model.spec.environment.gravity_m_s2)
     for i, (carrier, column) in enumerate(ROTORS):
         axis = poses.rotation(f"{carrier}.")[:, :, column]
-        dropped = drive.rotor_inertia_kg_m2[i] * np.sum(axis * motion.vector(f"{carrier}.omegad_"), axis=1)
+        dropped = drive.shaft_inertia_kg_m2[i] * np.sum(axis * motion.vector(f"{carrier}.omegad_"), axis=1)
         if i < 3:
             rod_axis = poses.rotation(f"cylinder{i + 1}.")[:, :, column]
             rod_force = rod.mass_kg * np.sum((motion.vector(f"rod{i + 1}.ac_") - g) * rod_axis, axis=1)

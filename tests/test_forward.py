@@ -30,7 +30,7 @@ def test_inertia_matrix_payload_and_rotor_enter(machine):
     loaded = machine.inertia_matrix(q, DynamicsOptions(payload_kg=10.0))
     assert (np.linalg.eigvalsh(loaded - empty)[:, -1] > 0).all()
     drive = DriveParameters.from_model(machine.model)
-    heavier = drive.with_(rotor_inertia_kg_m2=tuple(np.array(drive.rotor_inertia_kg_m2) + 1e-4))
+    heavier = drive.with_(shaft_inertia_kg_m2=tuple(np.array(drive.shaft_inertia_kg_m2) + 1e-4))
     motor = machine.inertia_matrix(q, DynamicsOptions(drive=drive), coordinates="motor")
     motor_heavier = machine.inertia_matrix(q, DynamicsOptions(drive=heavier), coordinates="motor")
     added = motor_heavier - motor

@@ -119,7 +119,7 @@ def test_constant_torque_at_constant_speed(motor):
     t = np.linspace(0.0, 2.0, 2001)
     speed = 100.0
     torque = 0.8
-    results = check_motor(motor, demand(t, torque, speed, load=np.full(t.size, 2e-5)), rotor_inertia_max_ratio=10.0)
+    results = check_motor(motor, demand(t, torque, speed, load=np.full(t.size, 2e-5)), inertia_ratio_max=10.0)
     peak = float(np.interp(speed / RPM, *np.asarray(motor.peak_curve_rpm_nm).T))
     s1 = float(np.interp(speed / RPM, *np.asarray(motor.continuous_curve_rpm_nm).T))
     assert results["peak_torque"].utilisation == pytest.approx(torque / peak, rel=1e-12)
@@ -131,7 +131,7 @@ def test_constant_torque_at_constant_speed(motor):
     tau = motor.thermal_time_constant_s
     assert results["thermal"].utilisation == pytest.approx((torque / s1) ** 2 * (1 - math.exp(-2.0 / tau)), rel=1e-12)
     assert results["thermal"].extra["time_above_s1_s"] == 0.0
-    over = check_motor(motor, demand(t, 1.2 * s1, speed), rotor_inertia_max_ratio=10.0)["thermal"]
+    over = check_motor(motor, demand(t, 1.2 * s1, speed), inertia_ratio_max=10.0)["thermal"]
     assert over.extra["time_above_s1_s"] == pytest.approx(2.0, rel=1e-12)
     # Motoring all along: nothing goes back to the bus.
     assert regeneration_check(motor, demand(t, torque, speed), motor.amplifier_absorb_j).demand == 0.0
@@ -171,7 +171,7 @@ def test_regenerated_energy_of_constant_braking(motor):
 
 def test_holding_and_band(motor):
     t = np.linspace(0.0, 1.0, 11)
-    results = check_motor(motor, demand(t, 0.0, 0.0, hold=1.2), rotor_inertia_max_ratio=10.0)
+    results = check_motor(motor, demand(t, 0.0, 0.0, hold=1.2), inertia_ratio_max=10.0)
     stall = motor.continuous_curve_rpm_nm[0][1]
     assert results["holding"].utilisation == pytest.approx(1.2 / stall, rel=1e-12)
     banded = demand(t, 0.5, 0.0, band=np.full(t.size, 0.25))

@@ -74,9 +74,9 @@ def test_chosen_parts_are_fed_back(machine, sizing):
     expected = np.array(
         [s.chosen.drivetrain.transmission.inertia_kg_m2 + s.chosen.motor.rotor_inertia_kg_m2 for s in sizing.selections]
     )
-    np.testing.assert_allclose(sizing.drive.rotor_inertia_kg_m2, expected, rtol=1e-15)
+    np.testing.assert_allclose(sizing.drive.shaft_inertia_kg_m2, expected, rtol=1e-15)
     model = DriveParameters.from_model(machine.model)
-    assert not np.allclose(model.rotor_inertia_kg_m2, expected)  # the feedback changed something
+    assert not np.allclose(model.shaft_inertia_kg_m2, expected)  # the feedback changed something
 
 
 def test_motors_alone_keep_the_models_drives(machine, motors_only):
@@ -84,7 +84,7 @@ def test_motors_alone_keep_the_models_drives(machine, motors_only):
     expected = transmission_inertia(machine) + np.array(
         [s.chosen.motor.rotor_inertia_kg_m2 for s in motors_only.selections]
     )
-    np.testing.assert_allclose(motors_only.drive.rotor_inertia_kg_m2, expected, rtol=1e-15)
+    np.testing.assert_allclose(motors_only.drive.shaft_inertia_kg_m2, expected, rtol=1e-15)
     model = DriveParameters.from_model(machine.model)
     assert motors_only.drive.lead_m == model.lead_m and motors_only.drive.wrist_reduction == model.wrist_reduction
     for axis, selection in enumerate(motors_only.selections):
@@ -117,9 +117,9 @@ def test_candidate_torque_uses_its_own_rotor(machine, motors_only):
     selection = sizing.selections[1]
     big = selection.candidates[-1]
     task = sizing.dynamics[0].task
-    rotors = np.array(sizing.drive.rotor_inertia_kg_m2)
+    rotors = np.array(sizing.drive.shaft_inertia_kg_m2)
     rotors[1] = transmission_inertia(machine)[1] + big.motor.rotor_inertia_kg_m2
-    options = DynamicsOptions(drive=sizing.drive.with_(rotor_inertia_kg_m2=tuple(rotors)), payload_kg=task.payload_kg)
+    options = DynamicsOptions(drive=sizing.drive.with_(shaft_inertia_kg_m2=tuple(rotors)), payload_kg=task.payload_kg)
     torque = machine.motor_torques(task.q, task.qd, task.qdd, options, check_ranges=False)[:, 1]
     worst = np.abs(torque) + sizing.dynamics[0].result["band2"]
     assert big.checks[task.name]["peak_torque"].demand == pytest.approx(worst.max(), rel=1e-12)

@@ -115,7 +115,7 @@ def drive_record(drive: DriveParameters) -> dict[str, Any]:
     return {
         "lead_m": list(drive.lead_m),
         "wrist_reduction": [list(row) for row in drive.wrist_reduction],
-        "shaft_inertia_kg_m2": list(drive.rotor_inertia_kg_m2),
+        "shaft_inertia_kg_m2": list(drive.shaft_inertia_kg_m2),
         "friction_torque_nm": list(drive.friction_torque_nm),
     }
 

@@ -13,13 +13,14 @@ from ..model.names import DRIVE_PARAMETER_NAMES
 
 @dataclass(frozen=True)
 class DriveParameters:
-    """Payload, screw leads, wrist reduction, rotor inertias and friction torques (SI)."""
+    """Payload, screw leads, wrist reduction, shaft inertias (each motor's rotor with what turns at its
+    speed: coupling, screw shaft, gearhead input) and friction torques (SI)."""
 
     payload_kg: float
     payload_inertia_per_kg_m2: tuple[float, float, float]
     lead_m: tuple[float, float, float]
     wrist_reduction: tuple[tuple[float, float, float], ...]
-    rotor_inertia_kg_m2: tuple[float, ...]
+    shaft_inertia_kg_m2: tuple[float, ...]
     friction_torque_nm: tuple[float, ...]
 
     @classmethod
@@ -31,7 +32,7 @@ class DriveParameters:
             payload_inertia_per_kg_m2=per_kg,  # type: ignore[arg-type]
             lead_m=tuple(spec.drives.screws.lead_m),  # type: ignore[arg-type]
             wrist_reduction=tuple(tuple(row) for row in spec.drives.wrist.reduction),  # type: ignore[arg-type]
-            rotor_inertia_kg_m2=tuple(spec.drives.screws.rotor_inertia_kg_m2 + spec.drives.wrist.rotor_inertia_kg_m2),
+            shaft_inertia_kg_m2=tuple(spec.drives.screws.rotor_inertia_kg_m2 + spec.drives.wrist.rotor_inertia_kg_m2),
             friction_torque_nm=tuple(spec.drives.screws.friction_torque_nm + spec.drives.wrist.friction_torque_nm),
         )
 
@@ -46,7 +47,7 @@ class DriveParameters:
             payload_inertia_per_kg_m2=tuple(v[1:4]),  # type: ignore[arg-type]
             lead_m=tuple(v[4:7]),  # type: ignore[arg-type]
             wrist_reduction=tuple(map(tuple, v[7:16].reshape(3, 3))),  # type: ignore[arg-type]
-            rotor_inertia_kg_m2=tuple(v[16:22]),
+            shaft_inertia_kg_m2=tuple(v[16:22]),
             friction_torque_nm=tuple(v[22:28]),
         )
 
@@ -60,7 +61,7 @@ class DriveParameters:
             "payload_kg": [self.payload_kg],
             "payload_inertia_per_kg_m2": self.payload_inertia_per_kg_m2,
             "lead_m": self.lead_m,
-            "rotor_inertia_kg_m2": self.rotor_inertia_kg_m2,
+            "shaft_inertia_kg_m2": self.shaft_inertia_kg_m2,
             "friction_torque_nm": self.friction_torque_nm,
         }
         for name, values in fields.items():
@@ -80,7 +81,7 @@ class DriveParameters:
             *self.payload_inertia_per_kg_m2,
             *self.lead_m,
             *np.asarray(self.wrist_reduction, dtype=float).reshape(9),
-            *self.rotor_inertia_kg_m2,
+            *self.shaft_inertia_kg_m2,
             *self.friction_torque_nm,
         ]
         out = np.asarray(values, dtype=float)

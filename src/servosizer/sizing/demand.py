@@ -89,7 +89,7 @@ def drive_for_motors(machine: Machine, motors: list[Motor], base: DriveParameter
     """``base`` (default: the model's drives) with J = transmission + each motor's rotor inertia."""
     base = base or DriveParameters.from_model(machine.model)
     rotors = transmission_inertia(machine) + np.array([m.rotor_inertia_kg_m2 for m in motors])
-    return base.with_(rotor_inertia_kg_m2=tuple(rotors))
+    return base.with_(shaft_inertia_kg_m2=tuple(rotors))
 
 
 def evaluate_task(
@@ -106,7 +106,7 @@ def evaluate_task(
     result = machine.inverse_dynamics(task.q, task.qd, task.qdd, options, check_ranges=False)
     g = drive.actuator_from_motor()
     load = np.empty((task.t.size, 6)) if load_inertia_kg_m2 is None else load_inertia_kg_m2
-    rotors = np.asarray(drive.rotor_inertia_kg_m2, dtype=float)
+    rotors = np.asarray(drive.shaft_inertia_kg_m2, dtype=float)
     for axis in range(6 if load_inertia_kg_m2 is None else 0):
         # The diagonal of the mass matrix in motor coordinates, the axis's rotor replaced by its
         # transmission alone: the inertia its motor drives with the other motors held.
@@ -116,7 +116,7 @@ def evaluate_task(
             task.q,
             task.qd,
             task.qdd,
-            options.with_(drive=drive.with_(rotor_inertia_kg_m2=tuple(without_rotor))),
+            options.with_(drive=drive.with_(shaft_inertia_kg_m2=tuple(without_rotor))),
             blocks=("qdd",),
             check=False,
             check_ranges=False,

@@ -60,7 +60,7 @@ def thermal_rise(t_s: np.ndarray, heating: np.ndarray, time_constant_s: float, p
     return x
 
 
-def peak_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def peak_torque_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """|M| + band at each sample against the peak curve at that sample's speed."""
     t, speed, torque = demand.t_s, np.abs(demand.speed_rad_s), demand.worst_torque_nm
     peak_capacity = motor.peak_torque_at(speed)
@@ -77,7 +77,7 @@ def peak_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio:
     )
 
 
-def speed_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def speed_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """The peak |speed| against the maximum speed."""
     speed = np.abs(demand.speed_rad_s)
     k = int(np.argmax(speed))
@@ -92,7 +92,7 @@ def speed_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float
     )
 
 
-def rms_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def rms_torque_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """The RMS torque against the S1 torque at the time-mean speed."""
     t, speed = demand.t_s, np.abs(demand.speed_rad_s)
     torque_rms = rms(t, demand.worst_torque_nm)
@@ -109,7 +109,7 @@ def rms_torque_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: 
     )
 
 
-def thermal_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def thermal_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """The winding temperature rise of the first-order model; not checked without a published tau."""
     if motor.thermal_time_constant_s is None:
         return not_checked("thermal", "not published: the motor's thermal time constant")
@@ -117,7 +117,7 @@ def thermal_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: flo
     return _thermal(demand.t_s, demand.worst_torque_nm, s1, motor.thermal_time_constant_s, demand.repeat)
 
 
-def holding_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def holding_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """The worst torque in every rest state against the S1 torque at standstill."""
     stall = float(motor.continuous_torque_at(np.zeros(1))[0])
     if not demand.hold_torque_nm.size:
@@ -127,15 +127,15 @@ def holding_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: flo
     return CheckResult("holding", held / stall, held, stall, "N·m", None, f"at rest, t = {demand.hold_t_s[k]:.3f} s")
 
 
-def inertia_ratio_check(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> CheckResult:
+def inertia_ratio_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """The peak reflected load inertia over the rotor's, against the limit."""
     k = int(np.argmax(demand.load_inertia_kg_m2))
     load = float(demand.load_inertia_kg_m2[k])
     return CheckResult(
         "inertia_ratio",
-        load / motor.rotor_inertia_kg_m2 / rotor_inertia_max_ratio,
+        load / motor.rotor_inertia_kg_m2 / inertia_ratio_max,
         load / motor.rotor_inertia_kg_m2,
-        rotor_inertia_max_ratio,
+        inertia_ratio_max,
         "",
         k,
         f"load {load:.3g} kg·m² (max, at t = {demand.t_s[k]:.3f} s) over rotor {motor.rotor_inertia_kg_m2:.3g} kg·m²",
@@ -233,7 +233,7 @@ CHECKS = (
 )
 
 
-def check_motor(motor: Motor, demand: AxisDemand, rotor_inertia_max_ratio: float) -> dict[str, CheckResult]:
+def check_motor(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> dict[str, CheckResult]:
     """Every check of ``motor`` alone on ``demand``, in report order (regeneration needs its amplifier:
     :func:`regeneration_check`)."""
-    return {row[0]: row[4](motor, demand, rotor_inertia_max_ratio) for row in _MOTOR_CHECKS}
+    return {row[0]: row[4](motor, demand, inertia_ratio_max) for row in _MOTOR_CHECKS}

@@ -45,11 +45,11 @@ class Transmission:
 
     def apply(self, drive: DriveParameters, rotor_inertia_kg_m2: float) -> DriveParameters:
         """``drive`` with this axis's lead or reduction column, shaft inertia and friction."""
-        shaft = list(drive.rotor_inertia_kg_m2)
+        shaft = list(drive.shaft_inertia_kg_m2)
         shaft[self.axis] = self.inertia_kg_m2 + rotor_inertia_kg_m2
         friction = list(drive.friction_torque_nm)
         friction[self.axis] = self.friction_torque_nm
-        changes: dict[str, object] = {"rotor_inertia_kg_m2": tuple(shaft), "friction_torque_nm": tuple(friction)}
+        changes: dict[str, object] = {"shaft_inertia_kg_m2": tuple(shaft), "friction_torque_nm": tuple(friction)}
         if self.lead_m is not None:
             leads = list(drive.lead_m)
             leads[self.axis] = self.lead_m

@@ -64,7 +64,7 @@ def verify(problem: TimingProblem, result: TimingResult, rate_hz: float = 2000.0
     dynamics = machine.inverse_dynamics(q, qd, qdd, options, check_ranges=False)
     utilisation: dict[str, dict[str, float]] = {}
     for k, motor in enumerate(problem.motors):
-        results = check_motor(motor, axis_demand(dynamics, k, t), rotor_inertia_max_ratio=1.0)
+        results = check_motor(motor, axis_demand(dynamics, k, t), inertia_ratio_max=1.0)
         utilisation[MOTOR_NAMES[k]] = {c: results[c].utilisation for c in TIMING_CHECKS}
     return Verification(float(t[-1] - t[0]), int(t.size), utilisation)
 

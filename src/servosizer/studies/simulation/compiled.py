@@ -111,10 +111,10 @@ def _friction_block(machine: Machine, friction: Friction) -> np.ndarray:
 
 
 def _rotor_swap(drive: DriveParameters, nominal: list[Motor], motors: list[Motor]) -> DriveParameters:
-    rotors = np.asarray(drive.rotor_inertia_kg_m2) + np.array(
+    rotors = np.asarray(drive.shaft_inertia_kg_m2) + np.array(
         [b.rotor_inertia_kg_m2 - a.rotor_inertia_kg_m2 for a, b in zip(nominal, motors, strict=True)]
     )
-    return drive.with_(rotor_inertia_kg_m2=tuple(rotors))
+    return drive.with_(shaft_inertia_kg_m2=tuple(rotors))
 
 
 @dataclass
