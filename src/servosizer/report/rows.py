@@ -18,6 +18,7 @@ class SelectionRow(BaseModel):
     axis: str
     motor: str | None
     transmission: str | None
+    transmission_part: str | None  # the catalog part's name; None for the model's own drive
     amplifier: str | None
     resistor: str | None
     binding_check: str | None
@@ -32,9 +33,9 @@ class SelectionRow(BaseModel):
     rejected: str
 
 
-def _transmission_name(train: dict[str, Any]) -> str:
+def _transmission_part(train: dict[str, Any]) -> str | None:
     parts = (train.get(kind.family) for kind in TRANSMISSION_KINDS)
-    return next((part["name"] for part in parts if part), MODEL_DRIVE)
+    return next((part["name"] for part in parts if part), None)
 
 
 def _rejected(record: dict[str, Any]) -> str:
@@ -59,7 +60,8 @@ def selection_rows(summary: dict[str, Any]) -> list[SelectionRow]:
             SelectionRow(
                 axis=axis,
                 motor=record["motor"],
-                transmission=_transmission_name(train) if train else None,
+                transmission=(_transmission_part(train) or MODEL_DRIVE) if train else None,
+                transmission_part=_transmission_part(train) if train else None,
                 amplifier=train["amplifier"]["name"] if train and train["amplifier"] else None,
                 resistor=train["resistor"]["name"] if train and train["resistor"] else None,
                 binding_check=check.name if check else None,

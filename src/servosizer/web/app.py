@@ -30,6 +30,7 @@ from servosizer.sizing.selection import Pin, SizingOptions
 
 from ..io.errors import InputError
 from . import service
+from .requests import OptionsRequest, RequestError, SizingRequest, parse_request
 
 #: The largest request body accepted (a task file, a model and a catalog as JSON fit many times).
 MAX_BODY_BYTES = 2_000_000
@@ -47,58 +48,28 @@ COMPUTATIONS = {
 }
 
 
-class RequestError(InputError):
-    """A request that cannot be used: not JSON, too large, or an unknown member."""
-
-
-def _documents(body: Any, defaults: service.Documents) -> service.Documents:
-    if not isinstance(body, dict):
-        raise RequestError('the request body must be a JSON object {"model": …, "task": …, "catalog": …}')
-    unknown = sorted(set(body) - {*_MEMBERS, "options", "pinned"})
-    if unknown:
-        raise RequestError(f"unknown member(s) {unknown}: the body takes {list(_MEMBERS)}, 'options' and 'pinned'")
-    for member in _MEMBERS:
-        if member in body and not isinstance(body[member], dict):
-            raise RequestError(f"member {member!r} must be a JSON object (the file's TOML tables)")
+def _documents(request: SizingRequest, defaults: service.Documents) -> service.Documents:
     sources = defaults.sources
     return service.Documents(
-        model=body.get("model", defaults.model),
-        task=body.get("task", defaults.task),
-        catalog=body.get("catalog", defaults.catalog),
+        model=request.model if request.model is not None else defaults.model,
+        task=request.task if request.task is not None else defaults.task,
+        catalog=request.catalog if request.catalog is not None else defaults.catalog,
         sources=service.Sources(
-            "request: model" if "model" in body else sources.model,
-            "request: task" if "task" in body else sources.tasks,
-            "request: catalog" if "catalog" in body else sources.catalog,
+            "request: model" if request.model is not None else sources.model,
+            "request: task" if request.task is not None else sources.tasks,
+            "request: catalog" if request.catalog is not None else sources.catalog,
         ),
     )
 
 
-def _options(body: dict) -> SizingOptions:
-    options = body.get("options") or {}
-    if not isinstance(options, dict) or set(options) - {"losses", "inertia_ratio_max"}:
-        raise RequestError("'options' takes 'losses' (preload | efficiency) and 'inertia_ratio_max'")
-    return SizingOptions(
-        inertia_ratio_max=float(options.get("inertia_ratio_max", 10.0)), losses=options.get("losses", "preload")
-    )
+def _options(request: SizingRequest) -> SizingOptions:
+    options = request.options or OptionsRequest()
+    return SizingOptions(inertia_ratio_max=options.inertia_ratio_max, losses=options.losses)
 
 
-def _pins(body: dict) -> dict[int, Pin]:
+def _pins(request: SizingRequest) -> dict[int, Pin]:
     """``"pinned": {"M1": {"motor": name, "transmission": name}, ...}`` (either part may be left out)."""
-    pinned = body.get("pinned") or {}
-    if not isinstance(pinned, dict):
-        raise RequestError('\'pinned\' must be an object {"M1": {"motor": …, "transmission": …}, …}')
-    out = {}
-    for axis, pin in pinned.items():
-        if axis not in MOTOR_NAMES:
-            raise RequestError(f"'pinned': no axis {axis!r} (the axes are {', '.join(MOTOR_NAMES)})")
-        if (
-            not isinstance(pin, dict)
-            or set(pin) - {"motor", "transmission"}
-            or not all(isinstance(v, str | None) for v in pin.values())
-        ):
-            raise RequestError(f"'pinned'.{axis} takes 'motor' and 'transmission', each a name or null")
-        out[MOTOR_NAMES.index(axis)] = Pin(pin.get("motor"), pin.get("transmission"))
-    return out
+    return {MOTOR_NAMES.index(axis): Pin(pin.motor, pin.transmission) for axis, pin in (request.pinned or {}).items()}
 
 
 async def _body(request: Request) -> Any:
@@ -125,7 +96,13 @@ def create_app(defaults: service.Documents) -> FastAPI:
     """The application, its defaults read once (the files ``serve`` was given, or the shipped ones)."""
     app = FastAPI(title="servosizer workbench", version=__version__, docs_url=None, redoc_url=None)
     page = resources.files("servosizer.web").joinpath("static/workbench.html").read_text()
-    script = resources.files("servosizer.web").joinpath("static/workbench.js").read_text()
+    static = resources.files("servosizer.web").joinpath("static")
+    script = static.joinpath("workbench.js").read_text()
+    modules = {
+        entry.name.removesuffix(".js"): entry.read_text()
+        for entry in static.joinpath("js").iterdir()
+        if entry.name.endswith(".js")
+    }
     figures = figures_js()
     plotly = plotly_js()
     lock = asyncio.Lock()  # the compiled kernels use every core: one computation at a time
@@ -133,7 +110,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
     async def compute(request: Request, what: str) -> Response:
         """Run ``what`` on the request's documents: JSON back, or the file of a download."""
         try:
-            body = await _body(request)
+            body = parse_request(await _body(request))
             documents = _documents(body, defaults)
             options, pinned = _options(body), _pins(body)
             async with lock:
@@ -153,6 +130,13 @@ def create_app(defaults: service.Documents) -> FastAPI:
     @app.get("/workbench.js")
     async def workbench_js() -> Response:
         return Response(script, media_type="text/javascript")
+
+    @app.get("/js/{name}.js")
+    async def workbench_module(name: str) -> Response:
+        """One of the page's modules (by view), from the package: no path a request names is read."""
+        if name not in modules:
+            return Response(status_code=404)
+        return Response(modules[name], media_type="text/javascript")
 
     @app.get("/figures.js")
     async def figures_script() -> Response:

@@ -1,0 +1,90 @@
+"""The body every computing endpoint takes, as a typed model (its schema is in the API's /docs).
+
+A member left out is the server's default (the files ``servosizer serve`` was started with).
+Nothing is coerced: ``true`` is no number, a number is no name.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from servosizer.io.errors import InputError
+from servosizer.model.names import MOTOR_NAMES
+
+#: The documents a request may carry, each the TOML file's tables as a JSON object.
+DOCUMENTS = ("model", "task", "catalog")
+
+
+class RequestError(InputError):
+    """A request that cannot be used: not JSON, too large, or a member that is not what it must be."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
+
+
+class OptionsRequest(_Strict):
+    """The sizing's options, as ``servosizer size`` takes them."""
+
+    losses: Literal["preload", "efficiency"] = "preload"
+    inertia_ratio_max: float = Field(default=10.0, gt=0.0, description="largest load / rotor inertia")
+
+
+class PinRequest(_Strict):
+    """Parts fixed on an axis: the motor, the transmission (screw or gearhead), or both."""
+
+    motor: str | None = None
+    transmission: str | None = None
+
+
+class SizingRequest(_Strict):
+    """The whole input of a computation: the documents (each optional) and the sizing's options."""
+
+    model: dict[str, Any] | None = Field(default=None, description="the model file's tables")
+    task: dict[str, Any] | None = Field(default=None, description="the task file's tables")
+    catalog: dict[str, Any] | None = Field(default=None, description="the catalog's tables")
+    options: OptionsRequest | None = None
+    pinned: dict[str, PinRequest] | None = Field(default=None, description="axis (M1..M6) -> the parts pinned")
+
+    @field_validator("pinned")
+    @classmethod
+    def _axes(cls, pinned: dict[str, PinRequest] | None) -> dict[str, PinRequest] | None:
+        for axis in pinned or {}:
+            if axis not in MOTOR_NAMES:
+                raise ValueError(f"no axis {axis!r} (the axes are {', '.join(MOTOR_NAMES)})")
+        return pinned
+
+
+def _message(error: dict[str, Any], body: dict[str, Any]) -> str:
+    """One validation error as the API says it, naming the member."""
+    location = error["loc"]
+    member = str(location[0]) if location else ""
+    if error["type"] == "extra_forbidden" and len(location) == 1:
+        unknown = sorted(set(body) - set(SizingRequest.model_fields))
+        return f"unknown member(s) {unknown}: the body takes {list(DOCUMENTS)}, 'options' and 'pinned'"
+    if member in DOCUMENTS:
+        return f"member {member!r} must be a JSON object (the file's TOML tables)"
+    if member == "options":
+        return f"'options' takes 'losses' (preload | efficiency) and 'inertia_ratio_max' (a number > 0): {error['msg']}"
+    if member == "pinned" and len(location) == 1:
+        return f"'pinned': {str(error['msg']).removeprefix('Value error, ')}"
+    if member == "pinned":
+        return f"'pinned'.{location[1]} takes 'motor' and 'transmission', each a name or null"
+    return f"{member}: {error['msg']}"
+
+
+def parse_request(body: Any) -> SizingRequest:
+    """The request body (parsed JSON) as a :class:`SizingRequest`, or a :class:`RequestError` naming the member."""
+    if not isinstance(body, dict):
+        raise RequestError('the request body must be a JSON object {"model": …, "task": …, "catalog": …}')
+    try:
+        return SizingRequest.model_validate(body)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        field = ".".join(str(part) for part in first["loc"])
+        raise RequestError(_message(first, body), file="request", field=field) from None
+
+
+__all__ = ["OptionsRequest", "PinRequest", "RequestError", "SizingRequest", "parse_request"]

@@ -1,0 +1,111 @@
+// The request loop: every edit posts the whole input; the answers are drawn as they come.
+import { setStatus } from "./dom.js";
+import { clearErrors, showError } from "./errors.js";
+import { options, pins } from "./pins.js";
+import { state } from "./state.js";
+import { draw, drawMotion } from "./views.js";
+
+// -- the request ----------------------------------------------------------------------------------
+export function schedule() {
+  state.pending = { task: structuredClone(state.task), options: options(), pinned: pins() };
+  if (!state.running) run();
+}
+
+// The drive trains of the last answer, pinned, under the axes the user pinned: the request that
+// re-checks them on an edit. None when every axis is pinned whole already, or nothing was chosen.
+export function recheckPins(body) {
+  if (!state.last || !state.last.summary.complete) return null;
+  const pinned = {};
+  let automatic = false;
+  for (const row of state.last.plot.selection) {
+    const user = body.pinned[row.axis] || {};
+    if (!(user.motor && user.transmission)) automatic = true;
+    pinned[row.axis] = { motor: user.motor || row.motor, transmission: user.transmission || row.transmission_part };
+  }
+  return automatic ? pinned : null;
+}
+
+export async function post(body, endpoint = "api/diagrams") {
+  try {
+    const response = await fetch(endpoint, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+    return { ok: response.ok, status: response.status, data: await response.json() };
+  } catch (error) {
+    setStatus(`no answer from the server: ${error}`, "error");
+    return null;
+  }
+}
+
+export function refused(answer) {
+  clearErrors();
+  showError(answer.data.error ? answer.data : { error: String(answer.status) });
+  setStatus("invalid input: see the message next to the field", "error");
+  document.body.dataset.state = "error";
+}
+
+// An edit is answered in two steps when some axis is chosen automatically: first the current drive
+// trains re-checked with the edited input (every diagram and check redrawn, exact for those parts),
+// then the automatic selection, which may change them. With every axis pinned, the first step is all.
+// The 3D view's frames depend on the task alone: they are asked for once the diagrams are drawn.
+export async function run() {
+  state.running = true;
+  while (state.pending) {
+    const body = state.pending;
+    state.pending = null;
+    const started = performance.now();
+    const pinned = recheckPins(body);
+    let frames = null;
+    if (pinned) {
+      setStatus("re-checking the current drive trains…", "busy");
+      const first = await post({ ...body, pinned });
+      if (!first) continue;
+      if (!first.ok) {
+        refused(first);
+        finish();
+        continue;
+      }
+      clearErrors();
+      draw(first.data);
+      state.latencies.push(performance.now() - started);
+      frames = drawFrames(body);
+      document.body.dataset.state = "reselecting";
+      setStatus("the current drive trains re-checked; re-selecting the drive trains…", "busy");
+      document.body.dataset.rechecks = String(Number(document.body.dataset.rechecks || 0) + 1);
+      if (state.pending) {
+        await frames;
+        continue; // a newer edit comes first
+      }
+    } else {
+      setStatus("sizing…", "busy");
+    }
+    const answer = await post(body);
+    if (!answer) continue;
+    if (!answer.ok) {
+      refused(answer);
+    } else {
+      clearErrors();
+      draw(answer.data);
+      const elapsed = performance.now() - started;
+      (pinned ? state.selectionLatencies : state.latencies).push(elapsed);
+      document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
+      await (frames || drawFrames(body));
+      const complete = answer.data.summary.complete;
+      setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
+      document.body.dataset.state = "ready";
+    }
+    finish();
+  }
+  state.running = false;
+}
+
+// The 3D view's frames of the body's task, drawn when they come (after the diagrams).
+export async function drawFrames(body) {
+  const answer = await post({ task: body.task }, "api/frames");
+  if (!answer || !answer.ok) return;
+  state.frames = answer.data.frames;
+  drawMotion(state.frames);
+}
+
+export function finish() {
+  state.updates += 1;
+  document.body.dataset.updates = String(state.updates);
+}

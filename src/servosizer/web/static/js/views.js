@@ -1,0 +1,86 @@
+// The views: the selection table (the server's rows), the torque-speed diagrams, the checks, the 3D motion.
+import { element } from "./dom.js";
+import { state } from "./state.js";
+
+// -- drawing --------------------------------------------------------------------------------------
+export function draw(data) {
+  window.lastSummary = data.summary;
+  state.last = data;
+  drawSelection(data.plot.selection);
+  drawPlots(data.plot);
+  drawChecks(data.plot, data.summary);
+  if (state.frames) setTimeout(() => { if (state.last === data) showFrame(); }, 0); // the marker on the new diagrams
+}
+
+// -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
+export function drawMotion(frames) {
+  const select = document.getElementById("motion-task");
+  const previous = select.value;
+  select.replaceChildren(...frames.map((f, k) => element("option", { value: String(k) }, f.task)));
+  if (previous && Number(previous) < frames.length) select.value = previous;
+  const slider = document.getElementById("time-slider");
+  const frame = frames[Number(select.value || 0)];
+  slider.max = String(frame.t_s.length - 1);
+  if (Number(slider.value) > frame.t_s.length - 1) slider.value = "0";
+  Figures.motion("motion", frame);
+  showFrame();
+}
+
+export function showFrame() {
+  if (!state.last || !state.frames) return;
+  const k = Number(document.getElementById("motion-task").value || 0);
+  const frame = state.frames[k];
+  if (!frame) return;
+  const n = Number(document.getElementById("time-slider").value);
+  const t = frame.t_s[n];
+  document.getElementById("time-label").textContent = `${frame.task}: t = ${t.toFixed(3)} s`;
+  Figures.pose("motion", frame, n);
+  Figures.instantGrid("torque-speed", state.last.plot, k, t);
+}
+
+// The rows are the server's (report.rows.selection_rows), as the command line and report.html print them.
+export function drawSelection(rows) {
+  const table = element("table", { id: "selection-table" });
+  const head = element("tr");
+  for (const title of ["axis", "motor", "screw / gearhead", "amplifier", "resistor", "binding check", "utilisation"]) head.append(element("th", { class: "text" }, title));
+  table.append(head);
+  for (const r of rows) {
+    const row = element("tr", { "data-axis": r.axis });
+    const cells = [r.axis, r.motor || "none passes", r.transmission || "-", r.amplifier || "-", r.resistor || "-",
+      r.binding_check ? `${r.binding_short} (${r.binding_task})` : "-", r.utilisation !== null && r.binding_check ? `${(100 * r.utilisation).toFixed(1)} %` : "-"];
+    for (const cell of cells) row.append(element("td", { class: "text" }, cell));
+    table.append(row);
+  }
+  document.getElementById("selection").replaceChildren(table);
+}
+
+export function drawPlots(plot) {
+  const root = document.getElementById("plots");
+  if (!document.getElementById("torque-speed")) root.replaceChildren(element("div", { class: "plot", id: "torque-speed" }));
+  Figures.torqueSpeedGrid("torque-speed", plot);
+}
+
+export function drawChecks(plot, summary) {
+  const table = element("table", { id: "checks-table" });
+  const head = element("tr");
+  head.append(element("th", { class: "text" }, "axis"));
+  for (const check of plot.checks) head.append(element("th", { title: plot.titles[check] }, plot.short[check]));
+  table.append(head);
+  for (const axis of plot.axes) {
+    const row = element("tr", { "data-axis": axis.axis });
+    row.append(element("td", { class: "text" }, `${axis.axis} ${axis.motor || ""}`));
+    for (const check of plot.checks) {
+      const result = axis.checks ? axis.checks[check] : null;
+      if (!result || result.status === "not checked") {
+        row.append(element("td", { class: "unchecked", title: result ? result.detail : "", "data-check": check }, "n/c"));
+        continue;
+      }
+      const binding = axis.binding && axis.binding.check === check;
+      const cell = element("td", { class: `${result.status}${binding ? " binding" : ""}`, title: `${result.task}: ${result.detail}`, "data-check": check,
+        "data-utilisation": result.utilisation === null ? "inf" : String(result.utilisation) }, result.utilisation === null ? "∞" : `${(100 * result.utilisation).toFixed(1)} %`);
+      row.append(cell);
+    }
+    table.append(row);
+  }
+  document.getElementById("checks").replaceChildren(element("h3", {}, "Checks (worst task; hover for the detail)"), table);
+}
