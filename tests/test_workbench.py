@@ -393,3 +393,18 @@ def test_latency_of_an_edit(browser, server):
         f"re-selection answered {selection:.0f} ms; every axis pinned: {pinned:.0f} ms"
     )
     context.close()
+
+
+def test_the_api_is_described_and_coerces_nothing(client):
+    """/openapi.json describes the body every computing endpoint takes and what /api/size answers; a
+    boolean is no number and an unknown axis is named."""
+    document = client.get("/openapi.json").json()
+    size = document["paths"]["/api/size"]["post"]
+    assert size["requestBody"]["content"]["application/json"]["schema"]["$ref"].endswith("/SizingRequest")
+    schemas = document["components"]["schemas"]
+    assert {"SizingRequest", "SizingSummary", "ErrorAnswer", "PinRequest"} <= set(schemas)
+    assert set(schemas["SizingRequest"]["properties"]) == {"model", "task", "catalog", "options", "pinned"}
+    refused = client.post("/api/size", json={"options": {"inertia_ratio_max": True}})
+    assert refused.status_code == 400 and refused.json()["location"]["field"] == "options.inertia_ratio_max"
+    unknown = client.post("/api/size", json={"pinned": {"M7": {}}})
+    assert unknown.status_code == 400 and "no axis 'M7'" in unknown.json()["error"]

@@ -16,9 +16,12 @@ from importlib import resources
 from typing import Any
 
 from fastapi import FastAPI, Request
+from fastapi.openapi.utils import get_openapi
 from fastapi.responses import HTMLResponse, JSONResponse, Response
+from pydantic import BaseModel, Field
 
 from servosizer import __version__
+from servosizer.io.summaries import SizingSummary
 from servosizer.io.toml_input import parse_toml
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.motion.task_file import TaskError
@@ -87,6 +90,45 @@ async def _body(request: Request) -> Any:
         raise RequestError(f"the request body is not JSON: {error}") from None
 
 
+def _schema_ref(name: str) -> dict[str, str]:
+    return {"$ref": f"#/components/schemas/{name}"}
+
+
+def _documented(what: str) -> dict[str, Any]:
+    """A computing endpoint's body and answers, for /openapi.json (the body is read and checked by hand,
+    for its byte limit, then validated as :class:`SizingRequest`)."""
+    answer = {"application/json": {"schema": _schema_ref("SizingSummary")}} if what == "summary" else {}
+    error = {"application/json": {"schema": _schema_ref("ErrorAnswer")}}
+    return {
+        "requestBody": {"required": False, "content": {"application/json": {"schema": _schema_ref("SizingRequest")}}},
+        "responses": {
+            "200": {"description": f"the {what}", **({"content": answer} if answer else {})},
+            "400": {"description": "a request that cannot be used", "content": error},
+            "422": {"description": "input that cannot be sized, named by its location", "content": error},
+        },
+    }
+
+
+class ErrorAnswer(BaseModel):
+    """What a refused request answers: the message and where the bad input is."""
+
+    error: str
+    location: dict[str, str | int] = Field(description="file, entry, field, row: the parts that are known")
+
+
+def _openapi(app: FastAPI) -> dict[str, Any]:
+    """The OpenAPI document with the request, the sizing summary and the error answer as components."""
+    if app.openapi_schema is None:
+        schema = get_openapi(title=app.title, version=app.version, routes=app.routes)
+        components = schema.setdefault("components", {}).setdefault("schemas", {})
+        for model in (SizingRequest, SizingSummary, ErrorAnswer):
+            definition = model.model_json_schema(ref_template="#/components/schemas/{model}")
+            components.update(definition.pop("$defs", {}))
+            components[model.__name__] = definition
+        app.openapi_schema = schema
+    return app.openapi_schema
+
+
 def _error(error: InputError, status: int = 422) -> JSONResponse:
     """``{"error": message, "location": {file, entry, field, row}}``: the page places the message by its location."""
     return JSONResponse(error.record(), status_code=status)
@@ -94,7 +136,8 @@ def _error(error: InputError, status: int = 422) -> JSONResponse:
 
 def create_app(defaults: service.Documents) -> FastAPI:
     """The application, its defaults read once (the files ``serve`` was given, or the shipped ones)."""
-    app = FastAPI(title="servosizer workbench", version=__version__, docs_url=None, redoc_url=None)
+    app = FastAPI(title="servosizer workbench", version=__version__, docs_url="/docs", redoc_url=None)
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
     page = resources.files("servosizer.web").joinpath("static/workbench.html").read_text()
     static = resources.files("servosizer.web").joinpath("static")
     script = static.joinpath("workbench.js").read_text()
@@ -163,7 +206,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
         return answer
 
     for path, what in COMPUTATIONS.items():
-        app.add_api_route(path, endpoint(what), methods=["POST"], name=what)
+        app.add_api_route(path, endpoint(what), methods=["POST"], name=what, openapi_extra=_documented(what))
 
     @app.post("/api/toml")
     async def toml_to_json(request: Request) -> Response:
