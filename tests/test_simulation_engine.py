@@ -209,9 +209,8 @@ def test_a_case_that_leaves_the_workspace_is_flagged_and_the_others_go_on(machin
     assert both.result.tcp_error_peak_m[1] == pytest.approx(alone.result.tcp_error_peak_m[0], rel=1e-9)
     with pytest.raises(SimulationError, match="leaves the workspace"):
         simulate_compiled(
-            machine, trapezoid, motors, controller="unpowered", gains=Gains(), drive=drive,
-            friction=Friction.smooth(0.5), control=control,
-        )  # fmt: skip
+            machine, trapezoid, Nominal("unpowered", Gains(), motors, drive, Friction.smooth(0.5)), control
+        )
 
 
 def test_the_plant_payload_is_what_the_motors_carry(machine, trapezoid, chosen):

@@ -17,7 +17,7 @@ from servosizer.model import load_model
 from servosizer.runtime.machine import default_code_dir
 
 from .common import fail, load_machine
-from .options import code_dir_option, model_option
+from .options import code_dir_option, count_option, model_option
 
 DEFAULT_GENERATED = Path("generated") / "reference"
 DEFAULT_PARAMETRIC = Path("generated") / "parametric"
@@ -97,19 +97,11 @@ def generate(
 @click.option(
     "--json", "json_path", type=click.Path(dir_okay=False), default=None, help="Also write the figures as JSON."
 )
-@click.option(
-    "--csv-rows",
-    default=1_000_000,
-    show_default=True,
-    type=click.IntRange(min=0),
-    help="Rows of the CSV the table commands are timed on (0: skip).",
-)
-@click.option(
+@count_option("--csv-rows", 1_000_000, "Rows of the CSV the table commands are timed on (0: skip).")
+@count_option(
     "--simulations",
-    default=10_000,
-    show_default=True,
-    type=click.IntRange(min=0),
-    help="Simulations of the reference task in the one-core batch (0: skip the simulation benchmark).",
+    10_000,
+    "Simulations of the reference task in the one-core batch (0: skip the simulation benchmark).",
 )
 def bench(
     model_path: str | None,

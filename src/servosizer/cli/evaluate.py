@@ -21,7 +21,7 @@ from servosizer.runtime.checks import KinematicsError
 from servosizer.sizing.check_result import rms
 
 from .common import load_machine
-from .options import NON_NEGATIVE, POSITIVE, code_dir_option, model_option, output_option
+from .options import NON_NEGATIVE, POSITIVE, choice_option, code_dir_option, model_option, output_option
 
 KINEMATICS_COLUMNS = ("theta1", "beta", "alpha", "psi", "phi1", "phi2", "phi3", *POSE_NAMES, "cond_arm", "cond_wrist")
 DYNAMICS_COLUMNS = (
@@ -96,13 +96,7 @@ def ik(poses: str, output: str, model_path: str | None, code_dir: str | None, pa
 
 
 @csv_command("states")
-@click.option(
-    "--form",
-    type=click.Choice(["exact", "paper"]),
-    default="exact",
-    show_default=True,
-    help="exact, or the paper's eqs. (13), (15) as printed.",
-)
+@choice_option("--form", ["exact", "paper"], "exact, or the paper's eqs. (13), (15) as printed.")
 @click.option(
     "--friction-speed-scale",
     type=NON_NEGATIVE,

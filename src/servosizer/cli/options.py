@@ -104,3 +104,15 @@ def max_samples_option() -> Decorator:
         type=click.IntRange(min=1),
         help="Most samples of all tasks together (a sizing needs several kB per sample).",
     )
+
+
+def choice_option(flag: str, choices: list[str], help_text: str, default: str | None = None) -> Decorator:
+    """An option taking one of ``choices`` (the first, unless ``default`` says otherwise)."""
+    return click.option(
+        flag, type=click.Choice(choices), default=default or choices[0], show_default=True, help=help_text
+    )
+
+
+def count_option(flag: str, default: int, help_text: str, minimum: int = 0) -> Decorator:
+    """A whole number of at least ``minimum``."""
+    return click.option(flag, default=default, show_default=True, type=click.IntRange(min=minimum), help=help_text)

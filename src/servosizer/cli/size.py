@@ -20,6 +20,7 @@ from .common import Study, run_study
 from .options import (
     POSITIVE,
     catalog_option,
+    choice_option,
     code_dir_option,
     friction_speed_scale_option,
     max_samples_option,
@@ -43,12 +44,10 @@ from .options import (
     help="Largest load inertia (reflected to the motor) over rotor inertia.",
 )
 @friction_speed_scale_option(0.0)
-@click.option(
+@choice_option(
     "--losses",
-    type=click.Choice(["preload", "efficiency"]),
-    default="preload",
-    show_default=True,
-    help="Loss model: the paper's preload friction, or with the screws' and gearheads' efficiency as a power loss.",
+    ["preload", "efficiency"],
+    "Loss model: the paper's preload friction, or with the screws' and gearheads' efficiency as a power loss.",
 )
 @click.option("--png", is_flag=True, help="Also write figures/*.png (matplotlib) for print; slower.")
 @max_samples_option()

@@ -28,6 +28,7 @@ from .options import (
     POSITIVE,
     FiniteNumber,
     catalog_option,
+    choice_option,
     code_dir_option,
     friction_speed_scale_option,
     max_samples_option,
@@ -43,31 +44,23 @@ from .printing import print_optimization, print_simulation
 @model_option
 @code_dir_option
 @task_option("Task file (default: the shipped reference task); every task in it is simulated.")
-@click.option(
+@choice_option(
     "--controller",
-    type=click.Choice(["computed-torque", "pd-ff", "pd"]),
-    default="computed-torque",
-    show_default=True,
-    help="Computed torque, PD with inverse-dynamics feed-forward, or PD alone.",
+    ["computed-torque", "pd-ff", "pd"],
+    "Computed torque, PD with inverse-dynamics feed-forward, or PD alone.",
 )
 @click.option("--bandwidth-hz", default=10.0, show_default=True, type=POSITIVE, help="Closed-loop bandwidth.")
 @click.option("--damping", default=1.0, show_default=True, type=POSITIVE, help="Closed-loop damping ratio.")
 @catalog_option()
 @motors_option("Six catalog motor names M1,...,M6 (default: the motors `size` chooses for these tasks).")
 @friction_speed_scale_option(0.5, "v of the smooth friction Mt0 w / sqrt(w^2 + v^2) (rad/s); 0 switches friction off.")
-@click.option(
+@choice_option(
     "--engine",
-    type=click.Choice(["compiled", "scipy"]),
-    default="compiled",
-    show_default=True,
-    help="The compiled engine (fixed-step RK4 in C) or scipy's adaptive solver (the reference).",
+    ["compiled", "scipy"],
+    "The compiled engine (fixed-step RK4 in C) or scipy's adaptive solver (the reference).",
 )
-@click.option(
-    "--control",
-    type=click.Choice(["discrete", "continuous"]),
-    default="discrete",
-    show_default=True,
-    help="The drive's loop: sampled, with delay and zero-order hold, or continuous.",
+@choice_option(
+    "--control", ["discrete", "continuous"], "The drive's loop: sampled, with delay and zero-order hold, or continuous."
 )
 @click.option(
     "--sample-rate-hz",
@@ -99,13 +92,7 @@ from .printing import print_optimization, print_simulation
     help="A cases CSV (columns controller, bandwidth_hz, damping, payload_kg, friction_speed_scale_rad_s, motors; "
     "any optional): one compiled simulation per row, written to batch.parquet.",
 )
-@click.option(
-    "--method",
-    type=click.Choice(["Radau", "BDF", "LSODA", "DOP853", "RK45"]),
-    default="Radau",
-    show_default=True,
-    help="scipy engine: the integrator.",
-)
+@choice_option("--method", ["Radau", "BDF", "LSODA", "DOP853", "RK45"], "scipy engine: the integrator.")
 @click.option(
     "--rtol",
     default=1e-8,
@@ -190,12 +177,10 @@ def simulate_command(
     "Task file (default: the reference task). The timing study takes the first task's first "
     "linear move; the drive design uses every task."
 )
-@click.option(
+@choice_option(
     "--study",
-    type=click.Choice(["both", "timing", "drives", "geometry"]),
-    default="both",
-    show_default=True,
-    help="both: timing and drives; geometry: the pivot points (writes model.toml).",
+    ["both", "timing", "drives", "geometry"],
+    "both: timing and drives; geometry: the pivot points (writes model.toml).",
 )
 @click.option(
     "--max-jerk",

@@ -320,17 +320,11 @@ def run_cases(
 def simulate_compiled(
     machine: Machine,
     task: TaskMotion,
-    motors: list[Motor],
-    *,
-    controller: str,
-    gains: Gains,
-    drive: DriveParameters,
-    friction: Friction,
+    nominal: Nominal,
     control: ControlSettings,
     substeps: int | None = None,
 ) -> SimulationResult:
     """One simulation on the compiled engine, with its history at every tick."""
-    nominal = Nominal(controller, gains, motors, drive, friction)
     run = run_cases(machine, task, nominal, [Case()], control, substeps=substeps, history=True, threads=1)
     history = run.result.history
     assert history is not None
@@ -368,9 +362,14 @@ def simulate_compiled(
             "step_s": control.period_s / count,
             "stiffest_rate_per_s": run.lanes[0].rate_per_s,
             "rhs_evaluations": run.result.evaluations,
-            "friction": "smooth: Mt0 w / sqrt(w^2 + v^2)" if friction.mode == "smooth" else friction.mode,
-            "friction_speed_scale_rad_s": friction.speed_scale_rad_s,
+            **friction_record(nominal.friction),
         },
         wall_time_s=run.wall_time_s,
-        motors=[m.name for m in motors],
+        motors=[m.name for m in nominal.motors],
     )
+
+
+def friction_record(friction: Friction) -> dict[str, object]:
+    """The plant's friction as a simulation's record says it."""
+    rule = "smooth: Mt0 w / sqrt(w^2 + v^2)" if friction.mode == "smooth" else friction.mode
+    return {"friction": rule, "friction_speed_scale_rad_s": friction.speed_scale_rad_s}

@@ -24,7 +24,7 @@ from servosizer.sizing.catalog import Motor
 
 from ...io.errors import InputError
 from .common import ControlSettings, Reference, SimulationError, SimulationResult, tracking_errors
-from .compiled import simulate_compiled, tick_times
+from .compiled import Nominal, friction_record, simulate_compiled, tick_times
 from .controllers import Controller, Gains, PlantModel, make_controller
 
 __all__ = ["ControlSettings", "IntegratorSettings", "Reference", "SimulationError", "SimulationResult", "simulate"]
@@ -201,47 +201,30 @@ def simulate(
     gains = gains or Gains()
     control = control or ControlSettings()
     drive = drive or DriveParameters.from_model(machine.model)
+    nominal = Nominal(controller, gains, motors, drive, friction)
     if engine == "compiled":
-        return simulate_compiled(
-            machine,
-            task,
-            motors,
-            controller=controller,
-            gains=gains,
-            drive=drive,
-            friction=friction,
-            control=control,
-            substeps=substeps,
-        )
+        return simulate_compiled(machine, task, nominal, control, substeps)
     if engine != "scipy":
         raise InputError(f"engine must be 'compiled' or 'scipy', got {engine!r}")
-    return _simulate_scipy(
-        machine,
-        task,
-        motors,
-        controller,
-        gains,
-        drive,
-        friction,
-        control,
-        integrator or IntegratorSettings(),
-        sample_times,
-    )
+    return _simulate_scipy(machine, task, nominal, control, integrator or IntegratorSettings(), sample_times)
 
 
 def _simulate_scipy(
     machine: Machine,
     task: TaskMotion,
-    motors: list[Motor],
-    controller: str,
-    gains: Gains,
-    drive: DriveParameters,
-    friction: Friction,
+    nominal: Nominal,
     control: ControlSettings,
     integrator: IntegratorSettings,
     sample_times: np.ndarray | None,
 ) -> SimulationResult:
     """The reference engine: scipy's adaptive solver, the sampled loop integrated period by period."""
+    controller, gains, motors, drive, friction = (
+        nominal.controller,
+        nominal.gains,
+        nominal.motors,
+        nominal.drive,
+        nominal.friction,
+    )
     reference = Reference.from_task(task)
     q0, qd0, _ = reference(reference.t[0])
     model = PlantModel(machine, drive, friction)
@@ -342,8 +325,7 @@ def _result(
             "max_step_s": integrator.max_step_s,
             "rhs_evaluations": evaluations,
             "jacobian_evaluations": jacobians,
-            "friction": "smooth: Mt0 w / sqrt(w^2 + v^2)" if friction.mode == "smooth" else friction.mode,
-            "friction_speed_scale_rad_s": friction.speed_scale_rad_s,
+            **friction_record(friction),
         },
         wall_time_s=wall,
         motors=[m.name for m in motors],
