@@ -116,3 +116,8 @@ def choice_option(flag: str, choices: list[str], help_text: str, default: str | 
 def count_option(flag: str, default: int, help_text: str, minimum: int = 0) -> Decorator:
     """A whole number of at least ``minimum``."""
     return click.option(flag, default=default, show_default=True, type=click.IntRange(min=minimum), help=help_text)
+
+
+def number_option(flag: str, default: float, kind: click.ParamType, help_text: str) -> Decorator:
+    """A number of the given kind (finite, within its bounds), its default shown."""
+    return click.option(flag, default=default, show_default=True, type=kind, help=help_text)

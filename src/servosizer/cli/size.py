@@ -25,6 +25,7 @@ from .options import (
     friction_speed_scale_option,
     max_samples_option,
     model_option,
+    number_option,
     out_dir_option,
     task_option,
 )
@@ -36,12 +37,8 @@ from .options import (
 @task_option("Task file (default: the shipped reference task, trapezoidal and triangular).")
 @catalog_option("Drive-train catalog (default: the shipped catalog of real parts).")
 @out_dir_option("servosizer-report")
-@click.option(
-    "--inertia-ratio-max",
-    default=10.0,
-    show_default=True,
-    type=POSITIVE,
-    help="Largest load inertia (reflected to the motor) over rotor inertia.",
+@number_option(
+    "--inertia-ratio-max", 10.0, POSITIVE, "Largest load inertia (reflected to the motor) over rotor inertia."
 )
 @friction_speed_scale_option(0.0)
 @choice_option(

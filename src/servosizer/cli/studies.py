@@ -34,6 +34,7 @@ from .options import (
     max_samples_option,
     model_option,
     motors_option,
+    number_option,
     out_dir_option,
     task_option,
 )
@@ -62,12 +63,11 @@ from .printing import print_optimization, print_simulation
 @choice_option(
     "--control", ["discrete", "continuous"], "The drive's loop: sampled, with delay and zero-order hold, or continuous."
 )
-@click.option(
+@number_option(
     "--sample-rate-hz",
-    default=1000.0,
-    show_default=True,
-    type=POSITIVE,
-    help="Discrete control: the position/velocity loop's rate (also the compiled engine's grid).",
+    1000.0,
+    POSITIVE,
+    "Discrete control: the position/velocity loop's rate (also the compiled engine's grid).",
 )
 @click.option(
     "--delay-samples", type=click.IntRange(0, 1), default=1, show_default=True, help="Discrete control: delay."
@@ -93,13 +93,7 @@ from .printing import print_optimization, print_simulation
     "any optional): one compiled simulation per row, written to batch.parquet.",
 )
 @choice_option("--method", ["Radau", "BDF", "LSODA", "DOP853", "RK45"], "scipy engine: the integrator.")
-@click.option(
-    "--rtol",
-    default=1e-8,
-    show_default=True,
-    type=FiniteNumber(above=0.0, at_most=0.1),
-    help="scipy engine: the integrator's rtol.",
-)
+@number_option("--rtol", 1e-8, FiniteNumber(above=0.0, at_most=0.1), "scipy engine: the integrator's rtol.")
 @out_dir_option("servosizer-simulation")
 @max_samples_option()
 def simulate_command(
@@ -213,12 +207,11 @@ def simulate_command(
     type=click.IntRange(10, 2000),
     help="Path intervals of the timing NLP.",
 )
-@click.option(
+@number_option(
     "--margin",
-    default=0.97,
-    show_default=True,
-    type=FiniteNumber(above=0.0, at_most=1.0),
-    help="Every limit of the timing NLP times this (the sizing checks then confirm the result).",
+    0.97,
+    FiniteNumber(above=0.0, at_most=1.0),
+    "Every limit of the timing NLP times this (the sizing checks then confirm the result).",
 )
 @out_dir_option("servosizer-optimization")
 @max_samples_option()
