@@ -41,7 +41,7 @@ class BuildSharedLibrary(build_ext):
 setup(
     ext_modules=[
         *(extension(name, generated) for name, generated in LIBRARIES.items()),
-        Extension(ENGINE[0], sources=[str(ENGINE[1])]),
+        Extension(ENGINE[0], sources=[str(ENGINE[1])], depends=[str(ENGINE[1].with_suffix(".h"))]),
     ],
     cmdclass={"build_ext": BuildSharedLibrary},
 )

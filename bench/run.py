@@ -92,6 +92,67 @@ TIMED_PATHS = (
 )
 
 
+def _time_group(
+    machine: Machine,
+    names: tuple[str, ...],
+    specs: dict,
+    shared: dict[str, np.ndarray],
+    column: dict[str, np.ndarray],
+    samples: int,
+    repeats: int,
+    ghz: float,
+    bandwidth: float,
+) -> dict[str, float | None]:
+    """One row of the table: a group of functions timed on every path, beside NumPy and CasADi's map."""
+    row: dict[str, float | None] = {"operations_per_sample": 0.0, "multiplications_per_sample": 0.0}
+    totals = dict.fromkeys(TIMED_PATHS, 0.0)
+    numpy_ns: float | None = 0.0
+    map_ns = 0.0
+    bytes_per_sample = 0
+    for name in names:
+        function = machine.function(name)
+        spec = specs[name]
+        args = [shared[block] for block, _ in function.info.inputs]
+        columns = [column[block] for block, _ in function.info.inputs]
+        rows = [np.ascontiguousarray(a) for a in columns]
+        out = np.empty((len(function.info.outputs), samples)).T
+        row["operations_per_sample"] += function.info.operations
+        streamed = [len(e) for block, e in function.info.inputs if block not in ("drive", "friction")]
+        bytes_per_sample += 8 * (sum(streamed) + len(function.info.outputs))
+
+        def timed(threads: int, inputs: list[np.ndarray], scalar: bool = False, f=function, o=out) -> float:
+            return best_time(lambda: f(*inputs, threads=threads, scalar=scalar, out=o), repeats) / samples * 1e9
+
+        totals["c_1core_ns"] += timed(1, args)
+        totals["c_2core_ns"] += timed(2, args)
+        totals["c_1core_drive_per_sample_ns"] += timed(1, columns)
+        totals["c_1core_rowmajor_in_ns"] += timed(1, rows)
+        totals["casadi_c_per_sample_ns"] += timed(1, args, scalar=True)
+        if spec.jacobian is None and spec.solve is None and numpy_ns is not None:
+            evaluate = numpy_function(spec)
+            numpy_ns += best_time(lambda e=evaluate, a=rows: e(*a), 1) / samples * 1e9
+        else:
+            numpy_ns = None  # CasADi's derivatives have no SymPy expression to lambdify
+        sx = chain_function(name, spec.chain, spec.inputs, [e for _, e in spec.outputs], spec.jacobian)
+        row["multiplications_per_sample"] += count_multiplications(sx)
+        n_map = int(min(samples, max(1000, MAP_BUDGET / function.info.operations)))
+        mapped = sx.map(n_map)
+        map_args = [a[:n_map].T for a in rows]
+        map_ns += best_time(lambda m=mapped, a=map_args: np.asarray(m(*a)), 1) / n_map * 1e9
+    row.update(totals)
+    row["numpy_ns"] = numpy_ns
+    row["casadi_map_ns"] = map_ns
+    one = totals["c_1core_ns"]
+    row["speedup_vs_numpy"] = numpy_ns / one if numpy_ns else None
+    row["speedup_vs_casadi_map"] = map_ns / one
+    row["gflops_1core"] = row["operations_per_sample"] / one
+    row["share_of_peak_1core"] = row["gflops_1core"] / (PEAK_FLOPS_PER_CYCLE * ghz)
+    row["multiply_bound_1core_ns"] = row["multiplications_per_sample"] / (MULTIPLICATIONS_PER_CYCLE * ghz)
+    row["bytes_per_sample"] = bytes_per_sample
+    row["share_of_bandwidth_2core"] = bytes_per_sample / totals["c_2core_ns"] / bandwidth
+    return row
+
+
 def run_benchmark(
     machine: Machine, samples: int, repeats: int, json_path: str | None, csv_rows: int = 0, simulations: int = 10_000
 ) -> dict:
@@ -110,53 +171,7 @@ def run_benchmark(
     figures: dict[str, dict[str, float | None]] = {}
     for group, names in GROUPS.items():
         console.print(f"timing {group} …")
-        row: dict[str, float | None] = {"operations_per_sample": 0.0, "multiplications_per_sample": 0.0}
-        totals = dict.fromkeys(TIMED_PATHS, 0.0)
-        numpy_ns: float | None = 0.0
-        map_ns = 0.0
-        bytes_per_sample = 0
-        for name in names:
-            function = machine.function(name)
-            spec = specs[name]
-            args = [shared[block] for block, _ in function.info.inputs]
-            columns = [column[block] for block, _ in function.info.inputs]
-            rows = [np.ascontiguousarray(a) for a in columns]
-            out = np.empty((len(function.info.outputs), samples)).T
-            row["operations_per_sample"] += function.info.operations
-            streamed = [len(e) for block, e in function.info.inputs if block not in ("drive", "friction")]
-            bytes_per_sample += 8 * (sum(streamed) + len(function.info.outputs))
-
-            def timed(threads: int, inputs: list[np.ndarray], scalar: bool = False, f=function, o=out) -> float:
-                return best_time(lambda: f(*inputs, threads=threads, scalar=scalar, out=o), repeats) / samples * 1e9
-
-            totals["c_1core_ns"] += timed(1, args)
-            totals["c_2core_ns"] += timed(2, args)
-            totals["c_1core_drive_per_sample_ns"] += timed(1, columns)
-            totals["c_1core_rowmajor_in_ns"] += timed(1, rows)
-            totals["casadi_c_per_sample_ns"] += timed(1, args, scalar=True)
-            if spec.jacobian is None and spec.solve is None and numpy_ns is not None:
-                evaluate = numpy_function(spec)
-                numpy_ns += best_time(lambda e=evaluate, a=rows: e(*a), 1) / samples * 1e9
-            else:
-                numpy_ns = None  # CasADi's derivatives have no SymPy expression to lambdify
-            sx = chain_function(name, spec.chain, spec.inputs, [e for _, e in spec.outputs], spec.jacobian)
-            row["multiplications_per_sample"] += count_multiplications(sx)
-            n_map = int(min(samples, max(1000, MAP_BUDGET / function.info.operations)))
-            mapped = sx.map(n_map)
-            map_args = [a[:n_map].T for a in rows]
-            map_ns += best_time(lambda m=mapped, a=map_args: np.asarray(m(*a)), 1) / n_map * 1e9
-        row.update(totals)
-        row["numpy_ns"] = numpy_ns
-        row["casadi_map_ns"] = map_ns
-        one = totals["c_1core_ns"]
-        row["speedup_vs_numpy"] = numpy_ns / one if numpy_ns else None
-        row["speedup_vs_casadi_map"] = map_ns / one
-        row["gflops_1core"] = row["operations_per_sample"] / one
-        row["share_of_peak_1core"] = row["gflops_1core"] / (PEAK_FLOPS_PER_CYCLE * ghz)
-        row["multiply_bound_1core_ns"] = row["multiplications_per_sample"] / (MULTIPLICATIONS_PER_CYCLE * ghz)
-        row["bytes_per_sample"] = bytes_per_sample
-        row["share_of_bandwidth_2core"] = bytes_per_sample / totals["c_2core_ns"] / bandwidth
-        figures[group] = row
+        figures[group] = _time_group(machine, names, specs, shared, column, samples, repeats, ghz, bandwidth)
     console.print(summary_table(figures, samples, repeats, ghz, bandwidth))
     forward = forward_benchmark(machine, q, qd, repeats, console)
     parametric = parametric_benchmark(machine, samples, repeats, best_time, console)

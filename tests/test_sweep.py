@@ -58,7 +58,11 @@ def test_variants_and_refusals(tmp_path):
 def test_a_killed_worker_loses_nothing_and_a_rerun_skips_what_is_stored(tmp_path):
     from dask.distributed import Client, LocalCluster
 
-    sweep = load_sweep(LEADS)
+    # the six variants on a short line (each sized in a fraction of the reference cycle's time)
+    (tmp_path / "line.toml").write_text((ROOT / "tests/data/short-line.toml").read_text())
+    spec = tmp_path / "leads.toml"
+    spec.write_text(LEADS.read_text().replace("[sweep]\n", '[sweep]\ntasks = "line.toml"\n', 1))
+    sweep = load_sweep(spec)
     out = tmp_path / "sweep"
     killed = []
     with (
@@ -94,9 +98,10 @@ def test_a_geometry_sweep_runs_on_the_parametric_code_with_no_compiler(tmp_path,
     """3 pivot positions x 2 leads: the new geometries on the shipped parametric code (no compiler
     on PATH, and none invoked), each sized as its own compiled code would size it; an impossible
     pivot recorded with the reason."""
+    (tmp_path / "line.toml").write_text((ROOT / "tests/data/short-line.toml").read_text())
     spec = tmp_path / "pivots.toml"
     spec.write_text(
-        '[sweep]\nname = "pivots"\n[[parameter]]\npath = "points.E_world_m"\n'
+        '[sweep]\nname = "pivots"\ntasks = "line.toml"\n[[parameter]]\npath = "points.E_world_m"\n'
         "values = [[0.0, -0.65, 0.25], [0.0, -0.66, 0.25], [0.01, -0.67, 0.25]]\n"
         '[[parameter]]\npath = "drives.screws.lead_m"\nvalues = [[0.005, 0.005, 0.005], [0.010, 0.010, 0.010]]\n'
     )
