@@ -15,7 +15,7 @@ async function start() {
   state.defaults = await response.json();
   state.task = structuredClone(state.defaults.task);
   renderFields();
-  renderPins();
+  renderPins(schedule);
   document.getElementById("pin-all").addEventListener("click", () => { if (state.last) { pinCurrent(state.last.plot.selection); schedule(); } });
   document.getElementById("unpin-all").addEventListener("click", () => {
     for (const select of document.querySelectorAll("#pin-fields select")) select.value = "";

@@ -1,10 +1,10 @@
 // Parts pinned per axis, and the sizing's options.
 import { element } from "./dom.js";
-import { schedule } from "./request.js";
 import { state } from "./state.js";
 
 // -- pinned parts --------------------------------------------------------------------------------
-export function renderPins() {
+// A choice per axis and kind; ``onChange`` runs when one changes (the request loop's schedule).
+export function renderPins(onChange) {
   const root = document.getElementById("pin-fields");
   root.replaceChildren();
   for (const [axis, choice] of Object.entries(state.defaults.choices)) {
@@ -15,7 +15,7 @@ export function renderPins() {
       const select = element("select", { "data-axis": axis, "data-kind": kind });
       select.append(element("option", { value: "" }, `${kind}: automatic`));
       for (const name of names) select.append(element("option", { value: name }, name));
-      select.addEventListener("change", schedule);
+      select.addEventListener("change", onChange);
       selects.append(select);
     }
     row.append(selects);
