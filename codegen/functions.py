@@ -238,10 +238,9 @@ def _dynamics_blocks(dyn: Dynamics) -> list[tuple[str, list[sp.Symbol]]]:
     ]
 
 
-#: The parametric library's functions: those a geometry or mass variant's sizing, report and
-#: simulation call (a sweep's), and the motor torques' Jacobian with respect to the points (the
-#: geometry study's).
-PARAMETRIC_FUNCTIONS = (
+#: What ``servosizer size`` calls of a model's code (the sizing and its report): what a model of another
+#: geometry compiles to be sized.
+SIZE_FUNCTIONS = (
     "direct_kinematics",
     "body_poses",
     "inverse_kinematics",
@@ -250,6 +249,13 @@ PARAMETRIC_FUNCTIONS = (
     "inverse_dynamics",
     "motor_torques",
     "motor_torques_jacobian_rates",
+)
+
+#: The parametric library's functions: those a geometry or mass variant's sizing, report and
+#: simulation call (a sweep's), and the motor torques' Jacobian with respect to the points (the
+#: geometry study's).
+PARAMETRIC_FUNCTIONS = (
+    *SIZE_FUNCTIONS,
     "forward_dynamics",
     "motor_torques_jacobian_points",
     "task_torques_jacobian_points",

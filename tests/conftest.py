@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from servosizer_codegen import functions as codegen_functions
 
 from servosizer.runtime import Machine
 
@@ -14,18 +15,8 @@ ROOT = Path(__file__).resolve().parents[1]
 #: The models the tests generate are compiled without optimisation: the same C and the same numbers
 #: to 1e-12 in a twentieth of the time (the shipped libraries, built at install, are -O3).
 os.environ.setdefault("SERVOSIZER_OPTIMIZATION", "-O0")
-#: What `servosizer size` calls of a model's code (the sizing and its report): what a model of another
-#: geometry compiles to be sized, and what the parametric code has of the baked code's functions.
-SIZE_FUNCTIONS = (
-    "direct_kinematics",
-    "body_poses",
-    "inverse_kinematics",
-    "inverse_kinematics_motion",
-    "joint_to_actuator_motion",
-    "inverse_dynamics",
-    "motor_torques",
-    "motor_torques_jacobian_rates",
-)
+#: What `servosizer size` calls of a model's code (the parametric code has them too).
+SIZE_FUNCTIONS = codegen_functions.SIZE_FUNCTIONS
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

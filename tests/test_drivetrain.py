@@ -32,17 +32,12 @@ from .conftest import ROOT
 SOURCE = {"title": "test case, not a vendor's data"}
 
 
+#: The worked examples' parts (tests/data/test-parts.toml), a family each.
+PARTS = tomllib.loads((ROOT / "tests/data/test-parts.toml").read_text())
+
+
 def screw(**changes) -> Screw:
-    data = dict(
-        name="S",
-        source=SOURCE,
-        nominal_diameter_m=0.016,
-        root_diameter_m=0.0125,
-        lead_m=0.01,
-        dynamic_load_n=4400.0,
-        static_load_n=10000.0,
-    )
-    return Screw(**(data | changes))
+    return Screw(**(PARTS["screw"] | changes))
 
 
 # -- ball screw formulas against the vendors' printed coefficients and worked examples -----------------
@@ -136,17 +131,7 @@ def test_screw_checks_by_hand():
 
 # -- gearhead, amplifier, braking -----------------------------------------------------------------------
 def gearhead(**changes) -> Gearhead:
-    data = dict(
-        name="G",
-        source=SOURCE,
-        ratio=5.0,
-        rated_output_torque_nm=21.0,
-        max_output_torque_nm=40.0,
-        rated_input_speed_rpm=3700.0,
-        max_input_speed_rpm=8000.0,
-        input_inertia_kg_m2=0.28e-4,
-    )
-    return Gearhead(**(data | changes))
+    return Gearhead(**(PARTS["gearhead"] | changes))
 
 
 def test_gearhead_checks_by_hand():
@@ -166,8 +151,7 @@ def test_gearhead_checks_by_hand():
 
 
 def amplifier(**changes) -> Amplifier:
-    data = dict(name="A", source=SOURCE, motors=["M"], continuous_current_a=2.8, peak_current_a=9.3)
-    return Amplifier(**(data | changes))
+    return Amplifier(**(PARTS["amplifier"] | changes))
 
 
 def test_amplifier_current_by_hand():
@@ -202,16 +186,7 @@ def test_braking_by_hand():
 
 
 def test_envelopes_from_ratings_follow_the_documented_rule():
-    motor = Motor(
-        name="M",
-        source=SOURCE,
-        rated_power_w=400,
-        rated_torque_nm=1.27,
-        peak_torque_nm=4.46,
-        rated_speed_rpm=3000,
-        max_speed_rpm=6000,
-        rotor_inertia_kg_m2=0.486e-4,
-    )
+    motor = Motor(**PARTS["motor"])
     assert not motor.curves_published
     speeds = np.array([0.0, 3000.0, 4500.0, 6000.0, 6001.0]) * RPM
     np.testing.assert_allclose(motor.continuous_torque_at(speeds), [1.27, 1.27, 0.9525, 0.635, 0.0], rtol=1e-12)
@@ -305,15 +280,7 @@ def catalog_data() -> dict:
 
 
 def test_a_screw_too_thin_for_buckling_is_rejected(machine, tasks, catalog_data):
-    thin = dict(
-        name="WEAK-12-20",
-        source=SOURCE,
-        nominal_diameter_m=0.012,
-        root_diameter_m=0.006,
-        lead_m=0.02,
-        dynamic_load_n=1e6,
-        static_load_n=1e6,
-    )
+    thin = PARTS["thin_screw"]
     # a 20 mm lead keeps the thin shaft below its critical speed; the inertia limit is lifted so that
     # the motors reach the screw's checks at all
     options = SizingOptions(inertia_ratio_max=1000.0)
@@ -329,15 +296,7 @@ def test_a_screw_too_thin_for_buckling_is_rejected(machine, tasks, catalog_data)
 
 
 def test_a_gearhead_too_small_is_rejected(machine, tasks, catalog_data):
-    small = dict(
-        name="WEAK i=10",
-        source=SOURCE,
-        ratio=10,
-        rated_output_torque_nm=0.05,
-        max_output_torque_nm=0.1,
-        max_input_speed_rpm=20000,
-        input_inertia_kg_m2=0.01e-4,
-    )
+    small = PARTS["small_gearhead"]
     sizing = select_drivetrains(machine, tasks, parse_catalog(_with(catalog_data, "gearhead", [small]), "small.toml"))
     for selection in sizing.selections[3:5]:  # theta4 and theta5 carry the wrist's moments
         assert selection.chosen is None
