@@ -16,38 +16,27 @@ from servosizer.report.summary import Sources
 from servosizer.runtime import Friction
 from servosizer.sizing.selection import SizingOptions, select_drivetrains
 
+from . import options as opt
 from .common import Study, run_study
-from .options import (
-    POSITIVE,
-    catalog_option,
-    choice_option,
-    code_dir_option,
-    friction_speed_scale_option,
-    max_samples_option,
-    model_option,
-    number_option,
-    out_dir_option,
-    task_option,
-)
 
 
 @click.command()
-@model_option
-@code_dir_option
-@task_option("Task file (default: the shipped reference task, trapezoidal and triangular).")
-@catalog_option("Drive-train catalog (default: the shipped catalog of real parts).")
-@out_dir_option("servosizer-report")
-@number_option(
-    "--inertia-ratio-max", 10.0, POSITIVE, "Largest load inertia (reflected to the motor) over rotor inertia."
+@opt.model_option
+@opt.code_dir_option
+@opt.task_option("Task file (default: the shipped reference task, trapezoidal and triangular).")
+@opt.catalog_option("Drive-train catalog (default: the shipped catalog of real parts).")
+@opt.out_dir_option("servosizer-report")
+@opt.number_option(
+    "--inertia-ratio-max", 10.0, opt.POSITIVE, "Largest load inertia (reflected to the motor) over rotor inertia."
 )
-@friction_speed_scale_option(0.0)
-@choice_option(
+@opt.friction_speed_scale_option(0.0)
+@opt.choice_option(
     "--losses",
     ["preload", "efficiency"],
     "Loss model: the paper's preload friction, or with the screws' and gearheads' efficiency as a power loss.",
 )
 @click.option("--png", is_flag=True, help="Also write figures/*.png (matplotlib) for print; slower.")
-@max_samples_option()
+@opt.max_samples_option()
 def size(
     model_path: str | None,
     code_dir: str | None,

@@ -9,7 +9,7 @@ over revolutions (MISUMI, P.1678), and the static safety factor against C0a.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 import numpy as np
@@ -175,41 +175,31 @@ def critical_speed_check(screw: Screw, duty: ScrewDuty) -> CheckResult:
     """The peak shaft speed against 0.8 x the critical speed, or the nut's limit where lower."""
     if (absent := _unmounted("screw_critical_speed", duty)) is not None:
         return absent
-    speed = np.abs(duty.speed_rad_s)
-    k = int(np.argmax(speed))
     critical = critical_speed_rpm(screw.root_diameter_m, duty.free_length_m, duty.fixity) * RPM  # type: ignore[arg-type]
     limit, which = critical, f"0.8 x critical speed, free length {duty.free_length_m:g} m, {duty.fixity}"
     if screw.max_speed_rpm is not None and screw.max_speed_rpm * RPM < critical:
         limit, which = screw.max_speed_rpm * RPM, "the nut's maximum speed"
-    return CheckResult(
-        "screw_critical_speed",
-        scalar_ratio(float(speed[k]), limit),
-        float(speed[k]),
-        limit,
-        "rad/s",
-        k,
-        f"at t = {duty.t_s[k]:.3f} s; limit: {which}",
-        {"critical_speed_x_0_8_rad_s": critical},
-    )
+    result = _peak("screw_critical_speed", np.abs(duty.speed_rad_s), limit, "rad/s", duty.t_s, f"limit: {which}")
+    return replace(result, extra={"critical_speed_x_0_8_rad_s": critical})
 
 
 def buckling_check(screw: Screw, duty: ScrewDuty) -> CheckResult:
     """The peak compressive force against 0.5 x Euler's load with the mounting factor."""
     if (absent := _unmounted("screw_buckling", duty)) is not None:
         return absent
-    compression = np.maximum(duty.axial_force_n, 0.0)
-    j = int(np.argmax(compression))
     buckling = buckling_load_n(screw.root_diameter_m, duty.free_length_m, duty.fixity)  # type: ignore[arg-type]
-    return CheckResult(
-        "screw_buckling",
-        scalar_ratio(float(compression[j]), buckling),
-        float(compression[j]),
-        buckling,
-        "N",
-        j,
-        f"at t = {duty.t_s[j]:.3f} s; 0.5 x Euler load, root diameter {1e3 * screw.root_diameter_m:g} mm, "
-        f"free length {duty.free_length_m:g} m, {duty.fixity}",
+    detail = (
+        f"0.5 x Euler load, root diameter {1e3 * screw.root_diameter_m:g} mm, "
+        f"free length {duty.free_length_m:g} m, {duty.fixity}"
     )
+    return _peak("screw_buckling", np.maximum(duty.axial_force_n, 0.0), buckling, "N", duty.t_s, detail)
+
+
+def _peak(check: str, demand: np.ndarray, limit: float, unit: str, t_s: np.ndarray, detail: str) -> CheckResult:
+    """The sample where ``demand`` peaks, against a fixed ``limit``."""
+    k = int(np.argmax(demand))
+    peak = float(demand[k])
+    return CheckResult(check, scalar_ratio(peak, limit), peak, limit, unit, k, f"at t = {t_s[k]:.3f} s; {detail}")
 
 
 def life_check(screw: Screw, duty: ScrewDuty) -> CheckResult:
