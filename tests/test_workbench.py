@@ -400,7 +400,8 @@ def test_the_api_is_described_and_coerces_nothing(client):
     boolean is no number and an unknown axis is named."""
     document = client.get("/openapi.json").json()
     size = document["paths"]["/api/size"]["post"]
-    assert size["requestBody"]["content"]["application/json"]["schema"]["$ref"].endswith("/SizingRequest")
+    body = json.dumps(size["requestBody"]["content"]["application/json"]["schema"])
+    assert "#/components/schemas/SizingRequest" in body
     schemas = document["components"]["schemas"]
     assert {"SizingRequest", "SizingSummary", "ErrorAnswer", "PinRequest"} <= set(schemas)
     assert set(schemas["SizingRequest"]["properties"]) == {"model", "task", "catalog", "options", "pinned"}

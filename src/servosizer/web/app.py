@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import asyncio
 import io
-import json
 import zipfile
 from importlib import resources
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import FastAPI, Request
+from fastapi import Body, FastAPI, Request
+from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.utils import get_openapi
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
@@ -33,10 +33,9 @@ from servosizer.sizing.selection import Pin, SizingOptions
 
 from ..io.errors import InputError
 from . import service
-from .requests import OptionsRequest, RequestError, SizingRequest, parse_request
+from .limits import MAX_BODY_BYTES, BodyLimit
+from .requests import OptionsRequest, RequestError, SizingRequest, request_error
 
-#: The largest request body accepted (a task file, a model and a catalog as JSON fit many times).
-MAX_BODY_BYTES = 2_000_000
 _MEMBERS = ("model", "task", "catalog")
 
 
@@ -75,32 +74,15 @@ def _pins(request: SizingRequest) -> dict[int, Pin]:
     return {MOTOR_NAMES.index(axis): Pin(pin.motor, pin.transmission) for axis, pin in (request.pinned or {}).items()}
 
 
-async def _body(request: Request) -> Any:
-    length = request.headers.get("content-length")
-    if length is not None and int(length) > MAX_BODY_BYTES:
-        raise RequestError(f"the request body exceeds {MAX_BODY_BYTES} bytes")
-    raw = await request.body()
-    if len(raw) > MAX_BODY_BYTES:
-        raise RequestError(f"the request body exceeds {MAX_BODY_BYTES} bytes")
-    if not raw.strip():
-        return {}
-    try:
-        return json.loads(raw)
-    except (json.JSONDecodeError, UnicodeDecodeError) as error:
-        raise RequestError(f"the request body is not JSON: {error}") from None
-
-
 def _schema_ref(name: str) -> dict[str, str]:
     return {"$ref": f"#/components/schemas/{name}"}
 
 
 def _documented(what: str) -> dict[str, Any]:
-    """A computing endpoint's body and answers, for /openapi.json (the body is read and checked by hand,
-    for its byte limit, then validated as :class:`SizingRequest`)."""
+    """A computing endpoint's answers, for /openapi.json (its body is the :class:`SizingRequest` parameter)."""
     answer = {"application/json": {"schema": _schema_ref("SizingSummary")}} if what == "summary" else {}
     error = {"application/json": {"schema": _schema_ref("ErrorAnswer")}}
     return {
-        "requestBody": {"required": False, "content": {"application/json": {"schema": _schema_ref("SizingRequest")}}},
         "responses": {
             "200": {"description": f"the {what}", **({"content": answer} if answer else {})},
             "400": {"description": "a request that cannot be used", "content": error},
@@ -121,12 +103,17 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is None:
         schema = get_openapi(title=app.title, version=app.version, routes=app.routes)
         components = schema.setdefault("components", {}).setdefault("schemas", {})
-        for model in (SizingRequest, SizingSummary, ErrorAnswer):
+        for model in (SizingSummary, ErrorAnswer):
             definition = model.model_json_schema(ref_template="#/components/schemas/{model}")
             components.update(definition.pop("$defs", {}))
             components[model.__name__] = definition
         app.openapi_schema = schema
     return app.openapi_schema
+
+
+async def _refused_request(request: Request, error: RequestValidationError) -> JSONResponse:
+    """A body that is not JSON or not a :class:`SizingRequest`, answered 400 naming the member."""
+    return _error(request_error(error.errors()), 400)
 
 
 def _error(error: InputError, status: int = 422) -> JSONResponse:
@@ -138,6 +125,8 @@ def create_app(defaults: service.Documents) -> FastAPI:
     """The application, its defaults read once (the files ``serve`` was given, or the shipped ones)."""
     app = FastAPI(title="servosizer workbench", version=__version__, docs_url="/docs", redoc_url=None)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    app.add_middleware(BodyLimit)
+    app.add_exception_handler(RequestValidationError, _refused_request)  # type: ignore[arg-type]
     page = resources.files("servosizer.web").joinpath("static/workbench.html").read_text()
     static = resources.files("servosizer.web").joinpath("static")
     script = static.joinpath("workbench.js").read_text()
@@ -150,10 +139,10 @@ def create_app(defaults: service.Documents) -> FastAPI:
     plotly = plotly_js()
     lock = asyncio.Lock()  # the compiled kernels use every core: one computation at a time
 
-    async def compute(request: Request, what: str) -> Response:
+    async def compute(body: SizingRequest | None, what: str) -> Response:
         """Run ``what`` on the request's documents: JSON back, or the file of a download."""
+        body = body or SizingRequest()
         try:
-            body = parse_request(await _body(request))
             documents = _documents(body, defaults)
             options, pinned = _options(body), _pins(body)
             async with lock:
@@ -200,8 +189,8 @@ def create_app(defaults: service.Documents) -> FastAPI:
         return {"model": defaults.model, "task": defaults.task, "catalog": defaults.catalog, "choices": choices}
 
     def endpoint(what: str):
-        async def answer(request: Request) -> Response:
-            return await compute(request, what)
+        async def answer(body: Annotated[SizingRequest | None, Body()] = None) -> Response:
+            return await compute(body, what)
 
         return answer
 

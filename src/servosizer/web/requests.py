@@ -6,9 +6,10 @@ Nothing is coerced: ``true`` is no number, a number is no name.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from servosizer.io.errors import InputError
 from servosizer.model.names import MOTOR_NAMES
@@ -57,13 +58,16 @@ class SizingRequest(_Strict):
         return pinned
 
 
-def _message(error: dict[str, Any], body: dict[str, Any]) -> str:
-    """One validation error as the API says it, naming the member."""
+def _message(error: dict[str, Any]) -> str:
+    """One validation error of the body as the API says it, naming the member."""
     location = error["loc"]
     member = str(location[0]) if location else ""
+    if error["type"] == "json_invalid":
+        return f"the request body is not JSON: {error.get('ctx', {}).get('error', error['msg'])}"
+    if not location or error["type"] == "model_attributes_type":
+        return 'the request body must be a JSON object {"model": …, "task": …, "catalog": …}'
     if error["type"] == "extra_forbidden" and len(location) == 1:
-        unknown = sorted(set(body) - set(SizingRequest.model_fields))
-        return f"unknown member(s) {unknown}: the body takes {list(DOCUMENTS)}, 'options' and 'pinned'"
+        return f"unknown member(s) [{member!r}]: the body takes {list(DOCUMENTS)}, 'options' and 'pinned'"
     if member in DOCUMENTS:
         return f"member {member!r} must be a JSON object (the file's TOML tables)"
     if member == "options":
@@ -75,16 +79,12 @@ def _message(error: dict[str, Any], body: dict[str, Any]) -> str:
     return f"{member}: {error['msg']}"
 
 
-def parse_request(body: Any) -> SizingRequest:
-    """The request body (parsed JSON) as a :class:`SizingRequest`, or a :class:`RequestError` naming the member."""
-    if not isinstance(body, dict):
-        raise RequestError('the request body must be a JSON object {"model": …, "task": …, "catalog": …}')
-    try:
-        return SizingRequest.model_validate(body)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        field = ".".join(str(part) for part in first["loc"])
-        raise RequestError(_message(first, body), file="request", field=field) from None
+def request_error(errors: Sequence[dict[str, Any]]) -> RequestError:
+    """FastAPI's validation errors of the body as one :class:`RequestError` naming the first member."""
+    first = dict(errors[0]) if errors else {"loc": (), "type": "missing", "msg": "no body"}
+    first["loc"] = tuple(part for part in first["loc"] if part != "body")
+    field = ".".join(str(part) for part in first["loc"]) or None
+    return RequestError(_message(first), file="request", field=field)
 
 
-__all__ = ["OptionsRequest", "PinRequest", "RequestError", "SizingRequest", "parse_request"]
+__all__ = ["OptionsRequest", "PinRequest", "RequestError", "SizingRequest", "request_error"]
