@@ -194,16 +194,20 @@ def test_check_flags_stale_directory(tmp_path: Path) -> None:
     assert bad.returncode != 0
     assert "stale" in bad.stderr and "batch_direct_kinematics.c" in bad.stderr
     (copy / "batch_direct_kinematics.c").write_text(text)
-    # a file of the user's is no business of the generator's, whatever its first line says
+    # the same rule in process (one derivation for both cases): a file of the user's is no business
+    # of the generator's, whatever its first line says; a file an earlier generation listed, that
+    # the model no longer produces, is a leftover
+    from servosizer_codegen.build import generate_sources, stale_files
+
+    generated = generate_sources(load_model(None))
     (copy / "notes.c").write_text("/* DO NOT EDIT: my own file */\n")
-    assert check().returncode == 0
-    # a file an earlier generation listed, that the model no longer produces, is a leftover
+    assert stale_files(generated, copy) == []
     manifest = json.loads((copy / "manifest.json").read_text())
     manifest["sources"].append("batch_old_function.c")
     (copy / "manifest.json").write_text(json.dumps(manifest))
     (copy / "batch_old_function.c").write_text("/* DO NOT EDIT: left over from an older model */\n")
-    left = check()
-    assert left.returncode != 0 and "batch_old_function.c" in left.stderr and "notes.c" not in left.stderr
+    stale = stale_files(generated, copy)
+    assert "batch_old_function.c" in stale and "notes.c" not in stale
 
 
 @pytest.mark.slow
