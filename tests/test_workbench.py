@@ -25,7 +25,8 @@ from servosizer.cli import main
 from servosizer.cli.serve import is_local
 from servosizer.report.skeleton import skeletons
 from servosizer.report.summary import SAMPLE_COLUMNS
-from servosizer.web.app import MAX_BODY_BYTES, create_app
+from servosizer.web.app import create_app
+from servosizer.web.limits import MAX_BODY_BYTES
 from servosizer.web.service import read_documents
 
 from .conftest import ROOT

@@ -33,11 +33,8 @@ from servosizer.sizing.selection import Pin, SizingOptions
 
 from ..io.errors import InputError
 from . import service
-from .limits import MAX_BODY_BYTES, BodyLimit
+from .limits import BodyLimit
 from .requests import OptionsRequest, RequestError, SizingRequest, request_error
-
-_MEMBERS = ("model", "task", "catalog")
-
 
 #: The computing endpoints and what each answers (see _run).
 COMPUTATIONS = {
@@ -200,9 +197,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
     @app.post("/api/toml")
     async def toml_to_json(request: Request) -> Response:
         """An uploaded TOML file as JSON (the page's upload; validated when it is next sized)."""
-        raw = await request.body()
-        if len(raw) > MAX_BODY_BYTES:
-            return _error(RequestError(f"the upload exceeds {MAX_BODY_BYTES} bytes"), 400)
+        raw = await request.body()  # at most MAX_BODY_BYTES: BodyLimit refuses more, unread
         try:
             return JSONResponse(parse_toml(raw.decode("utf-8-sig"), "upload", TaskError))
         except TaskError as error:

@@ -27,9 +27,11 @@ SCHEMAS: dict[str, type[BaseModel]] = {
 
 
 def _plain(value: Any) -> Any:
-    """numpy scalars and arrays as JSON numbers and lists; anything else JSON lacks as its text."""
+    """numpy scalars and arrays as JSON numbers and lists; anything else JSON lacks is a bug, refused."""
     tolist = getattr(value, "tolist", None)
-    return tolist() if callable(tolist) else str(value)
+    if callable(tolist):
+        return tolist()
+    raise TypeError(f"a summary holds a {type(value).__name__}, which JSON cannot hold")
 
 
 def summary_record(summary: BaseModel) -> dict[str, Any]:
