@@ -8,6 +8,7 @@ axis may take all follow from it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from ..model import Model
 from . import electrical_checks, motor_checks
@@ -16,6 +17,9 @@ from .parts import gearhead as gearhead_module
 from .parts import screw as screw_module
 from .registry import Check
 from .transmission import Transmission, model_transmission
+
+if TYPE_CHECKING:
+    from .catalog import Catalog
 
 
 @dataclass(frozen=True)
@@ -59,7 +63,7 @@ def transmission_kind(axis: int) -> type[TransmissionPart]:
     return next(kind for kind in TRANSMISSION_KINDS if axis in kind.axes)
 
 
-def transmission_options(model: Model, catalog, axis: int) -> list[Transmission]:
+def transmission_options(model: Model, catalog: Catalog, axis: int) -> list[Transmission]:
     """The catalog's parts the model allows on ``axis``, fitted; the model's own drive if the catalog
     has no part of that kind."""
     parts = catalog.family(transmission_kind(axis).family)
