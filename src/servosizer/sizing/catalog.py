@@ -78,11 +78,25 @@ class Catalog:
         """The parts of one family (``motor``, ``screw``, ...), smallest first."""
         return self._families[name]
 
-    motors: tuple[Motor, ...] = property(lambda self: self._families["motor"])  # type: ignore[assignment]
-    amplifiers: tuple[Amplifier, ...] = property(lambda self: self._families["amplifier"])  # type: ignore[assignment]
-    screws: tuple[Screw, ...] = property(lambda self: self._families["screw"])  # type: ignore[assignment]
-    gearheads: tuple[Gearhead, ...] = property(lambda self: self._families["gearhead"])  # type: ignore[assignment]
-    resistors: tuple[Resistor, ...] = property(lambda self: self._families["resistor"])  # type: ignore[assignment]
+    @property
+    def motors(self) -> tuple[Motor, ...]:
+        return self._families["motor"]
+
+    @property
+    def amplifiers(self) -> tuple[Amplifier, ...]:
+        return self._families["amplifier"]
+
+    @property
+    def screws(self) -> tuple[Screw, ...]:
+        return self._families["screw"]
+
+    @property
+    def gearheads(self) -> tuple[Gearhead, ...]:
+        return self._families["gearhead"]
+
+    @property
+    def resistors(self) -> tuple[Resistor, ...]:
+        return self._families["resistor"]
 
     def motor(self, name: str) -> Motor:
         """The motor named ``name``; a :class:`CatalogError` naming the catalog if there is none."""
