@@ -68,7 +68,6 @@ class _Plant:
         self.motors = motors
         drive = model.drive
         self.motor_from_actuator = np.linalg.inv(drive.actuator_from_motor())
-        self.evaluations = 0
         #: Discrete control: what the drive holds over the current period; None: the controller acts
         #: at every instant. A plant that holds is a copy (:meth:`holding`), never this one changed.
         self.hold: Hold | None = None
@@ -105,7 +104,6 @@ class _Plant:
         return a, b, command, applied, limit, speed
 
     def __call__(self, t: float, y: np.ndarray) -> np.ndarray:
-        self.evaluations += 1
         y = np.asarray(y, dtype=float)
         columns = y.reshape(12, -1)
         q, qd = columns[:6].T, columns[6:].T
