@@ -11,10 +11,11 @@ import pytest
 
 from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
-from servosizer.runtime import DynamicsOptions
+from servosizer.runtime import DriveParameters, DynamicsOptions
 from servosizer.sizing.catalog import load_catalog, parse_catalog
 from servosizer.sizing.electrical_checks import amplifier_current_check, braking_check, regeneration_events_j
 from servosizer.sizing.envelope import RPM
+from servosizer.sizing.evaluator import Evaluator
 from servosizer.sizing.parts import Amplifier, Gearhead, Motor, Resistor, Screw
 from servosizer.sizing.parts.gearhead import gearhead_checks
 from servosizer.sizing.parts.screw import (
@@ -225,6 +226,32 @@ def test_the_selection_equals_the_exhaustive_search(machine, tasks, catalog, siz
         best = exhaustive_selection(machine, tasks, catalog, sizing.drive, sizing.options, axis)
         assert best is not None
         assert best.drivetrain.names() == selection.chosen.drivetrain.names(), selection.axis
+
+
+@pytest.mark.parametrize("drive", ["model", "settled"])
+@pytest.mark.parametrize("losses", ["preload", "efficiency"])
+def test_a_decision_is_the_candidate_when_it_passes_and_none_otherwise(machine, tasks, catalog, sizing, drive, losses):
+    """Evaluator.decision (the first pass and the runner-up search) makes the checks in its own order and
+    stops at the first failing one: on every combination of every axis it must decide as the candidate's
+    own checks do, and give the same candidate, result for result, where it passes."""
+    start = DriveParameters.from_model(machine.model) if drive == "model" else sizing.drive
+    options = SizingOptions(losses=losses)
+    evaluator = Evaluator(machine, tasks, catalog, options, start)
+    decided = passing = 0
+    for axis in range(6):
+        for motor, transmission in evaluator.combinations(axis):
+            candidate = evaluator.candidate(motor, transmission)
+            decision = evaluator.decision(motor, transmission)
+            decided += 1
+            if not candidate.passed:
+                assert decision is None, (motor.name, transmission.name)
+                continue
+            passing += 1
+            assert decision is not None, (motor.name, transmission.name)
+            assert decision.drivetrain == candidate.drivetrain
+            # the same results in the same order (repr: floats exactly, and a not-checked NaN equal to itself)
+            assert repr(decision.checks) == repr(candidate.checks), (motor.name, transmission.name)
+    assert passing >= 6 and decided - passing > 1000  # both outcomes met many times
 
 
 def test_the_chosen_parts_are_the_drive_parameters(machine, sizing):

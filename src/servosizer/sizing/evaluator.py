@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 
+import numpy as np
+
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, Machine
 from .catalog import Catalog
@@ -41,6 +43,10 @@ class Evaluator:
         self._motors = MotorTable(tuple(catalog.motors))
         self._batches: dict[tuple[str, int], CheckBatch] = {}  # (check, id of a response kept above)
         self._mechanical_groups = stage_groups("mechanical")
+        mechanical = [check for group in self._mechanical_groups for check in group]
+        self._batched = [check for check in mechanical if check.batch is not None]
+        self._deciding = sorted(mechanical, key=_decision_rank)
+        self._passing: dict[int, np.ndarray] = {}  # id of a response kept above: the motors passing its batches
         self._transmissions: dict[int, list[Transmission]] = {}
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
@@ -141,6 +147,41 @@ class Evaluator:
             batch = self._batches[key] = check.batch(MotorBatch(self._motors, demand, self.options.inertia_ratio_max))  # type: ignore[misc]
         return batch
 
+    def _batched_passing(self, response: AxisResponse) -> np.ndarray:
+        """Which catalog motors pass every batched check on ``response`` (one mask per response)."""
+        passing = self._passing.get(id(response))
+        if passing is None:
+            passing = np.ones(len(self._motors.motors), dtype=bool)
+            for check in self._batched:
+                passing &= self._batch(check, response).utilisation <= 1.0  # as CheckResult.passed reads it
+            self._passing[id(response)] = passing
+        return passing
+
+    def decision(self, motor: Motor, transmission: Transmission) -> Candidate | None:
+        """The candidate of :meth:`candidate` if it passes, else None, found without the results of a failing one.
+
+        A pass needs every check to pass, so the checks may be made in any order and the first
+        failing one decides: the batched ones are read from a mask of the motors that pass them,
+        then the transmission's checks, then the motor's own (those that build its torque's envelopes).
+        """
+        responses = self.responses(transmission)
+        index = self._motors.index.get(motor.name)
+        if index is not None and not all(self._batched_passing(response)[index] for response in responses):
+            return None
+        contexts = self.contexts(motor, transmission)
+        out: dict[str, dict[str, CheckResult]] = {response.task.name: {} for response in responses}
+        for check in self._deciding:
+            for response, context in zip(responses, contexts, strict=True):
+                if check.batch is not None and index is not None:
+                    result = self._batch(check, response).result(index)
+                else:
+                    result = check.run(context)
+                if not result.passed and not check.advisory:
+                    return None
+                out[response.task.name][check.name] = result
+        passed, _, _ = self._complete(motor, transmission, out, [context.demand for context in contexts], ())
+        return passed
+
     def electrical_checks(
         self,
         motor: Motor,
@@ -219,6 +260,13 @@ class Evaluator:
             if pin.motor is None or motor.name == pin.motor:
                 for transmission in transmissions:
                     yield motor, transmission
+
+
+def _decision_rank(check: Check) -> tuple:
+    """The order :meth:`Evaluator.decision` makes the mechanical checks in: the batched ones, the
+    transmission's, the motor's own, each by cost; the advisory ones (which never decide) last."""
+    kind = 0 if check.batch is not None else 1 if check.family != "motor" else 2
+    return (check.advisory, kind, check.cost)
 
 
 def _same(a: Transmission, b: Transmission) -> bool:

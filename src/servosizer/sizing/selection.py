@@ -56,18 +56,27 @@ __all__ = [
 ]
 
 
-def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True) -> AxisSelection:
-    """The first passing candidate in order, and (``runner_up``) the next passing one with a larger motor."""
+def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True, decide: bool = False) -> AxisSelection:
+    """The first passing candidate in order, and (``runner_up``) the next passing one with a larger motor.
+
+    ``decide``: only the choice is wanted (a pass whose drive is not yet settled); the candidates
+    that fail are then decided without their results and not kept.
+    """
     tried: list[Candidate] = []
     chosen: Candidate | None = None
     count = 0
     for motor, transmission in evaluator.combinations(axis):
         count += 1
-        if chosen is None:
-            candidate = evaluator.candidate(motor, transmission)
-            tried.append(candidate)
-            if candidate.passed:
-                chosen = candidate
+        if chosen is not None:
+            continue
+        if decide:
+            chosen = evaluator.decision(motor, transmission)
+            tried += [chosen] if chosen is not None else []
+            continue
+        candidate = evaluator.candidate(motor, transmission)
+        tried.append(candidate)
+        if candidate.passed:
+            chosen = candidate
     selection = AxisSelection(MOTOR_NAMES[axis], tuple(tried), count, chosen, None)
     return with_runner_up(evaluator, selection) if runner_up else selection
 
@@ -85,8 +94,8 @@ def with_runner_up(evaluator: Evaluator, selection: AxisSelection) -> AxisSelect
             continue
         if not seen:
             continue
-        candidate = evaluator.candidate(motor, transmission)
-        if candidate.passed:
+        candidate = evaluator.decision(motor, transmission)  # the failing ones are not kept
+        if candidate is not None:
             return replace(selection, candidates=(*selection.candidates, candidate), runner_up=candidate)
     return selection
 
@@ -186,8 +195,11 @@ def select_drivetrains(
     drives: list[DriveParameters] = []
     for iteration in range(options.max_iterations):
         evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache)
-        # The runner-up (the next larger motor that passes) is looked for once the choice has settled.
-        selections = [select_axis(evaluator, axis, runner_up=False) for axis in range(6)]
+        # The first pass is on the starting drive, rarely the chosen parts' own: only its choice is
+        # wanted. The later ones are expected to settle, and keep every candidate tried. The
+        # runner-up (the next larger motor that passes) is looked for once the choice has settled.
+        decide = iteration == 0
+        selections = [select_axis(evaluator, axis, runner_up=False, decide=decide) for axis in range(6)]
         choice = tuple(s.chosen.drivetrain.names() if s.chosen else None for s in selections)
         if on_iteration is not None:
             on_iteration(iteration, choice)
@@ -197,6 +209,8 @@ def select_drivetrains(
             if s.chosen is not None:
                 following = s.chosen.drivetrain.transmission.apply(following, s.chosen.motor.rotor_inertia_kg_m2)
         if following == drive:  # the choice was made with its own parts: settled
+            if decide:  # its candidates tried, kept this time (the responses are the evaluator's already)
+                selections = [select_axis(evaluator, axis, runner_up=False) for axis in range(6)]
             return _sizing(evaluator, [with_runner_up(evaluator, s) for s in selections], history)
         if following in drives:
             raise SizingError(
