@@ -10,8 +10,12 @@ import numpy as np
 import pytest
 
 from servosizer.report.summary import summary_dict
+from servosizer.runtime import DriveParameters
 from servosizer.sizing.demand import evaluate_task
+from servosizer.sizing.kinds import transmission_options
+from servosizer.sizing.response import axis_responses
 from servosizer.sizing.response_cache import ResponseCache, stretches
+from servosizer.sizing.selection import SizingOptions
 from servosizer.web import service
 
 
@@ -59,3 +63,29 @@ def test_a_cache_gives_the_same_sizing_and_evaluates_only_the_edited_move(docume
     assert cache.hits > hits  # the unedited stretches came from the cache
     small = ResponseCache(max_bytes=1)  # everything dropped at once: still the same answer
     assert _summary(edited, small) == _summary(edited)
+
+
+def test_a_task_sampled_again_gets_its_responses_back_whole_and_an_edited_one_does_not(documents):
+    """The responses of a task whose samples, times and figures are unchanged come back as they were (the
+    figures they computed kept), on the new task object; a task differing in one sample is evaluated."""
+    machine = service.machine_for(documents.model, documents.sources.model)
+    task = service.sampled_tasks(machine, documents)[0]
+    catalog = service.parse_catalog(documents.catalog, documents.sources.catalog)
+
+    drive, friction = DriveParameters.from_model(machine.model), SizingOptions().friction
+    requests = [(t, None) for t in transmission_options(machine.model, catalog, 0)[:2]]
+    cache = ResponseCache()
+    first = axis_responses(machine, task, drive, requests, friction, cache)
+    demand = first[0].shared_demand("preload")  # computed once, kept with the response
+    again = copy.deepcopy(task)
+    back = axis_responses(machine, again, drive, requests, friction, cache)
+    assert all(r.task is again for r in back)
+    assert back[0].torque_nm[0] is first[0].torque_nm[0] and back[0].shared_demand("preload") is demand
+    edited = copy.deepcopy(task)
+    edited.qdd[5, 0] += 1.0
+    fresh = axis_responses(machine, edited, drive, requests, friction, cache)
+    assert fresh[0].torque_nm[0] is not first[0].torque_nm[0]
+    assert fresh[0].torque_nm[0][5] != first[0].torque_nm[0][5]
+    plain = axis_responses(machine, edited, drive, requests, friction)  # no cache: the same figures
+    for a, b in zip(fresh, plain, strict=True):
+        assert np.array_equal(a.torque_nm[1], b.torque_nm[1]) and np.array_equal(a.load_inertia[0], b.load_inertia[0])

@@ -45,7 +45,11 @@ class Evaluator:
         self._mechanical_groups = stage_groups("mechanical")
         mechanical = [check for group in self._mechanical_groups for check in group]
         self._batched = [check for check in mechanical if check.batch is not None]
-        self._deciding = sorted(mechanical, key=_decision_rank)
+        ranked = sorted(mechanical, key=_decision_rank)  # (before the completing parts, after them)
+        self._deciding = (
+            tuple(c for c in ranked if not _motor_own(c)),
+            tuple(c for c in ranked if _motor_own(c)),
+        )
         self._passing: dict[int, np.ndarray] = {}  # id of a response kept above: the motors passing its batches
         self._transmissions: dict[int, list[Transmission]] = {}
 
@@ -162,15 +166,39 @@ class Evaluator:
 
         A pass needs every check to pass, so the checks may be made in any order and the first
         failing one decides: the batched ones are read from a mask of the motors that pass them,
-        then the transmission's checks, then the motor's own (those that build its torque's envelopes).
+        then the transmission's checks, then the completing parts are searched for (the search
+        reads only their own checks: it finds the same parts whatever the motor's checks give),
+        and last the motor's own checks (those that build its torque's envelopes).
         """
         responses = self.responses(transmission)
         index = self._motors.index.get(motor.name)
         if index is not None and not all(self._batched_passing(response)[index] for response in responses):
             return None
         contexts = self.contexts(motor, transmission)
+        first = self._decided(self._deciding[0], motor, responses, contexts, index)
+        if first is None:
+            return None
+        demands = [context.demand for context in contexts]
+        completed, _, _ = self._complete(motor, transmission, first, demands, ())
+        if completed is None:
+            return None
+        last = self._decided(self._deciding[1], motor, responses, contexts, index)
+        if last is None:
+            return None
+        checks = {task: report_order(completed.checks[task] | last[task]) for task in completed.checks}
+        return Candidate(completed.drivetrain, checks)  # type: ignore[arg-type]
+
+    def _decided(
+        self,
+        checks: tuple[Check, ...],
+        motor: Motor,
+        responses: list[AxisResponse],
+        contexts: list[CheckContext],
+        index: int | None,
+    ) -> dict[str, dict[str, CheckResult]] | None:
+        """The results of ``checks`` on every task, or None at the first deciding one that fails."""
         out: dict[str, dict[str, CheckResult]] = {response.task.name: {} for response in responses}
-        for check in self._deciding:
+        for check in checks:
             for response, context in zip(responses, contexts, strict=True):
                 if check.batch is not None and index is not None:
                     result = self._batch(check, response).result(index)
@@ -179,8 +207,7 @@ class Evaluator:
                 if not result.passed and not check.advisory:
                     return None
                 out[response.task.name][check.name] = result
-        passed, _, _ = self._complete(motor, transmission, out, [context.demand for context in contexts], ())
-        return passed
+        return out
 
     def electrical_checks(
         self,
@@ -260,6 +287,11 @@ class Evaluator:
             if pin.motor is None or motor.name == pin.motor:
                 for transmission in transmissions:
                     yield motor, transmission
+
+
+def _motor_own(check: Check) -> bool:
+    """A check that reads the motor's own torque (not batched over the motors), or an advisory one."""
+    return check.advisory or (check.family == "motor" and check.batch is None)
 
 
 def _decision_rank(check: Check) -> tuple:

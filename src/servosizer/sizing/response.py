@@ -8,6 +8,7 @@ candidate motor's figures on that transmission without evaluating the dynamics a
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, replace
 from typing import Literal
 
@@ -96,6 +97,19 @@ class AxisResponse:
             motion["demand"] = axis_demand(self.result, self.axis, self.task.t, repeat=self.task.repeat, held=self.held)
         return motion["demand"]
 
+    @property
+    def nbytes(self) -> int:
+        """The memory of its arrays (a cache's measure)."""
+        pairs = (self.torque_nm, self.through_nm, self.load_inertia, self.axial_force_n or ())
+        return self.result.array.nbytes + self.held.array.nbytes + sum(x.nbytes for pair in pairs for x in pair)
+
+    def on(self, task: TaskMotion) -> AxisResponse:
+        """This response for another task of the same samples, times and figures (the same task sampled
+        again): the figures it has computed kept."""
+        other = replace(self, task=task)
+        other.__dict__.update({k: v for k, v in self.__dict__.items() if k.startswith("_")})
+        return other
+
     def sharing(self, transmission: Transmission) -> AxisResponse:
         """This response for another transmission of the same :func:`response_key`: the same evaluation,
         its motion demand shared."""
@@ -139,9 +153,29 @@ def axis_responses(
     samples (a dwell) is evaluated once; with a ``cache``, only the stretches of the task (from
     rest to rest) that it does not hold for this drive are evaluated.
     """
+    context = (machine.identity, drive, friction, tuple(_request_key(request) for request in requests))
+    if cache is None:
+        return _responses(machine, task, drive, requests, friction, context, None)
+    responses = cache.whole(
+        (context, _task_digest(task)),
+        lambda: _responses(machine, task, drive, requests, friction, context, cache),
+        lambda made: sum(response.nbytes for response in made),
+    )
+    return [response if response.task is task else response.on(task) for response in responses]
+
+
+def _responses(
+    machine: Machine,
+    task: TaskMotion,
+    drive: DriveParameters,
+    requests: list[tuple[Transmission, float | None]],
+    friction: Friction,
+    context: tuple,
+    cache: ResponseCache | None,
+) -> list[AxisResponse]:
+    """:func:`axis_responses` of a task not held whole by the cache (its stretches may be)."""
     rows, spread = _distinct_samples(task)
     state = RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows])
-    context = (machine.identity, drive, friction, tuple(_request_key(request) for request in requests))
     if cache is None:
         figures = _row_figures(machine, state, drive, requests, friction)
     else:
@@ -167,6 +201,15 @@ def axis_responses(
             )
         )
     return out
+
+
+def _task_digest(task: TaskMotion) -> bytes:
+    """What a task's responses read of it, hashed: its samples, times, name, repetition and required life."""
+    digest = hashlib.blake2b(digest_size=16)
+    for array in (task.t, task.q, task.qd, task.qdd, task.payload_kg):
+        digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
+    digest.update(repr((task.name, task.repeat, task.required_life_h)).encode())
+    return digest.digest()
 
 
 def _request_key(request: tuple[Transmission, float | None]) -> tuple:

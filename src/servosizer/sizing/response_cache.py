@@ -80,6 +80,16 @@ class ResponseCache:
                 self._put(keys[k], part, sum(_size(f) for f in part))
         return [_join([stretch[r] for stretch in found]) for r in range(len(found[0]))]  # type: ignore[index]
 
+    def whole(self, key: Hashable, build: Callable[[], list], size: Callable[[list], int]) -> list:
+        """What ``build`` makes of a whole task (its responses), kept by ``key``: a task left unedited
+        gets back the very objects of the last sizing, with the figures they computed when first read."""
+        key = ("whole", key)
+        entry = self._get(key)
+        if entry is None:
+            entry = build()
+            self._put(key, entry, size(entry))
+        return entry  # type: ignore[return-value]
+
     def held(self, context: Hashable, state: RowState, evaluate: Callable[[], list[Result]]) -> list[Result]:
         """The held poses' results, evaluated once per context and poses."""
         key = ("held", context, state.digest())
