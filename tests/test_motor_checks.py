@@ -224,3 +224,20 @@ def test_batched_checks_give_each_motor_what_its_own_check_gives(catalog):
             assert result == singles[name](motor, axis, 10.0)
     assert batches["speed"].result(0).sample == 50
     assert batches["inertia_ratio"].result(0).sample == 100
+
+
+def test_a_motors_envelopes_at_a_demands_speeds_are_kept_by_their_points(catalog, motor):
+    """curve_at gives the envelope at each |speed| (what peak_torque_at gives), computed once for every
+    demand sharing those speeds, and found again by a curve of the same points (the same motor parsed again)."""
+    t = np.linspace(0.0, 1.0, 501)
+    speed = np.linspace(-1.2, 1.2, t.size) * motor.max_speed_rad_s  # beyond the maximum at both ends
+    first = demand(t, 1.0, speed)
+    values = first.curve_at(motor.peak_curve)
+    assert np.array_equal(values, motor.peak_torque_at(speed)) and values[0] == 0.0 and values.max() > 0
+    assert np.array_equal(first.curve_at(motor.continuous_curve), motor.continuous_torque_at(speed))
+    other = first.with_torque(first.torque_nm * 2.0)  # another motor's torque on the same speeds
+    assert other.curve_at(motor.peak_curve) is values
+    again = load_catalog(ROOT / "src/servosizer/data/motors-representative.toml").motor(motor.name)
+    assert again.peak_curve is not motor.peak_curve and other.curve_at(again.peak_curve) is values
+    slower = demand(t, 1.0, speed * 0.5)  # other speeds: other values
+    assert not np.array_equal(slower.curve_at(motor.peak_curve), values)

@@ -7,10 +7,11 @@ works on the samples of a task: integrals by the trapezoidal rule over the sampl
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Hashable, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from types import MappingProxyType
+from typing import Protocol
 
 import numpy as np
 
@@ -41,10 +42,28 @@ class SpeedFigures:
         """The time-mean |speed|."""
         return time_average(self.t_s, self.abs_speed_rad_s, self.travel_rad)
 
+    def curve_at(self, curve: SpeedCurve) -> np.ndarray:
+        """``curve`` (a motor's S1 or peak envelope) at each sample's |speed|, kept per curve: every
+        transmission of these speeds reads a motor's envelopes at them."""
+        kept = self.__dict__.setdefault("_curves", {})
+        values = kept.get(curve.key)  # by its points: the same motor in the next request's catalog finds it
+        if values is None:
+            values = kept[curve.key] = curve.at(self.abs_speed_rad_s)
+        return values
+
     def share_speed_figures(self, other: SpeedFigures) -> None:
         """Take ``other``'s figures, computed there once (the same speeds at the same times)."""
         for name in ("t_intervals_s", "abs_speed_rad_s", "travel_rad", "mean_abs_speed_rad_s"):
             self.__dict__[name] = getattr(other, name)
+        self.__dict__["_curves"] = other.__dict__.setdefault("_curves", {})
+
+
+class SpeedCurve(Protocol):
+    """A torque over |speed| (:class:`~servosizer.sizing.envelope.TorqueSpeedCurve`)."""
+
+    key: Hashable  # its points
+
+    def at(self, speed_rad_s: np.ndarray) -> np.ndarray: ...
 
 
 @dataclass(frozen=True)
@@ -157,4 +176,6 @@ def scalar_ratio(demand: float, capacity: float) -> float:
 def ratio(demand: np.ndarray, capacity: np.ndarray) -> np.ndarray:
     """demand / capacity, infinite where a positive demand meets no capacity."""
     demand, capacity = np.broadcast_arrays(np.asarray(demand, dtype=float), np.asarray(capacity, dtype=float))
+    if capacity.size and capacity.min() > 0:  # a capacity everywhere: the plain quotient, the same numbers
+        return demand / capacity
     return np.divide(demand, capacity, out=np.where(demand > 0, np.inf, 0.0), where=capacity > 0)

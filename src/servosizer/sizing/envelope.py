@@ -16,6 +16,7 @@ class TorqueSpeedCurve:
         array = np.asarray(points_rpm_nm, dtype=float)
         self.speed_rpm = array[:, 0]
         self.torque_nm = array[:, 1]
+        self.key = (self.speed_rpm.tobytes(), self.torque_nm.tobytes())  # the curve by its points
 
     @property
     def speed_rad_s(self) -> np.ndarray:

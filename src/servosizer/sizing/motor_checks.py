@@ -67,7 +67,7 @@ def thermal_rise(
 def peak_torque_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) -> CheckResult:
     """|M| + band at each sample against the peak curve at that sample's speed."""
     t, speed, torque = demand.t_s, demand.abs_speed_rad_s, demand.worst_torque_nm
-    peak_capacity = motor.peak_torque_at(speed)
+    peak_capacity = demand.curve_at(motor.peak_curve)
     use = ratio(torque, peak_capacity)
     k = int(np.argmax(use))
     return CheckResult(
@@ -101,7 +101,7 @@ def thermal_check(motor: Motor, demand: AxisDemand, inertia_ratio_max: float) ->
     """The winding temperature rise of the first-order model; not checked without a published tau."""
     if motor.thermal_time_constant_s is None:
         return not_checked("thermal", "not published: the motor's thermal time constant")
-    s1 = motor.continuous_torque_at(np.abs(demand.speed_rad_s))
+    s1 = demand.curve_at(motor.continuous_curve)
     return _thermal(demand, s1, motor.thermal_time_constant_s)
 
 

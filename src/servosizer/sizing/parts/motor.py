@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from functools import cached_property
 from typing import Annotated, Literal
 
 import numpy as np
@@ -126,14 +127,14 @@ class Motor(Part):
     def rated_speed_rad_s(self) -> float:
         return self.rated_speed_rpm * RPM
 
-    @property
+    @cached_property
     def continuous_curve(self) -> TorqueSpeedCurve:
-        """The S1 torque over speed."""
+        """The S1 torque over speed (made once per motor: the entry is frozen)."""
         return TorqueSpeedCurve(self.continuous_points_rpm_nm)
 
-    @property
+    @cached_property
     def peak_curve(self) -> TorqueSpeedCurve:
-        """The peak torque over speed."""
+        """The peak torque over speed (made once per motor)."""
         return TorqueSpeedCurve(self.peak_points_rpm_nm)
 
     def continuous_torque_at(self, speed_rad_s: np.ndarray) -> np.ndarray:
