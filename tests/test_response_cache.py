@@ -9,6 +9,9 @@ import json
 import numpy as np
 import pytest
 
+from servosizer.motion.task_cache import SampledTasks
+from servosizer.motion.task_file import TaskError, parse_tasks
+from servosizer.motion.task_motion import task_motions
 from servosizer.report.summary import summary_dict
 from servosizer.runtime import DriveParameters
 from servosizer.sizing.demand import evaluate_task
@@ -24,8 +27,10 @@ def documents() -> service.Documents:
     return service.read_documents(None, None, None)
 
 
-def _summary(documents: service.Documents, cache: ResponseCache | None = None) -> str:
-    sizing, machine = service.size(documents, cache=cache)
+def _summary(
+    documents: service.Documents, cache: ResponseCache | None = None, tasks: SampledTasks | None = None
+) -> str:
+    sizing, machine = service.size(documents, cache=cache, tasks_cache=tasks)
     return json.dumps(summary_dict(sizing, machine, documents.sources), sort_keys=True)
 
 
@@ -61,6 +66,9 @@ def test_a_cache_gives_the_same_sizing_and_evaluates_only_the_edited_move(docume
     hits = cache.hits
     assert _summary(edited, cache) == _summary(edited)
     assert cache.hits > hits  # the unedited stretches came from the cache
+    tasks = SampledTasks()  # and with the tasks kept too (the server keeps both)
+    assert _summary(documents, cache, tasks) == plain and _summary(edited, cache, tasks) == _summary(edited)
+    assert _summary(documents, cache, tasks) == plain
     small = ResponseCache(max_bytes=1)  # everything dropped at once: still the same answer
     assert _summary(edited, small) == _summary(edited)
 
@@ -89,3 +97,26 @@ def test_a_task_sampled_again_gets_its_responses_back_whole_and_an_edited_one_do
     plain = axis_responses(machine, edited, drive, requests, friction)  # no cache: the same figures
     for a, b in zip(fresh, plain, strict=True):
         assert np.array_equal(a.torque_nm[1], b.torque_nm[1]) and np.array_equal(a.load_inertia[0], b.load_inertia[0])
+
+
+def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(documents):
+    machine = service.machine_for(documents.model, documents.sources.model)
+    cache = SampledTasks()
+    first = service.sampled_tasks(machine, documents, cache)
+    assert [a is b for a, b in zip(first, service.sampled_tasks(machine, documents, cache), strict=True)] == [
+        True,
+        True,
+    ]
+    task = copy.deepcopy(documents.task)
+    task["task"][0]["move"][0]["acceleration_m_s2"] = 3.5
+    edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
+    again = service.sampled_tasks(machine, edited, cache)
+    assert again[0] is not first[0] and again[1] is first[1]  # only the edited task sampled again
+    plain = service.sampled_tasks(machine, edited)
+    for kept, fresh in zip(again, plain, strict=True):
+        assert all(np.array_equal(getattr(kept, f), getattr(fresh, f)) for f in ("t", "q", "qd", "qdd", "payload_kg"))
+    task_file = parse_tasks(documents.task, documents.sources.tasks)
+    total = sum(t.t.size for t in first)
+    assert [t.t.size for t in task_motions(machine, task_file, total, cache)] == [t.t.size for t in first]
+    with pytest.raises(TaskError, match="limit"):  # the kept tasks count against the limit as before
+        task_motions(machine, task_file, total - 1, cache)

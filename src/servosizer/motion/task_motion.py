@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,6 +19,9 @@ from .moves import ActuatorMotion, LinearMove, PointToPointMove
 from .profiles import MAX_SAMPLES, MIN_SAMPLES_PER_PHASE, Profile, sample_count, sample_times
 from .sampled import check_junction
 from .task_file import DEG, Actuator, Dwell, Joint, Linear, Sampled, Start, TaskError, TaskFile, TaskSpec
+
+if TYPE_CHECKING:
+    from .task_cache import SampledTasks
 
 
 @dataclass(frozen=True)
@@ -79,10 +83,28 @@ class SampleBudget:
         self.used += count
 
 
-def task_motions(machine: Machine, tasks: TaskFile, max_samples: int = MAX_SAMPLES) -> list[TaskMotion]:
-    """Every task of a file, sampled; a move that cannot be executed raises :class:`TaskError`."""
+def task_motions(
+    machine: Machine, tasks: TaskFile, max_samples: int = MAX_SAMPLES, cache: SampledTasks | None = None
+) -> list[TaskMotion]:
+    """Every task of a file, sampled; a move that cannot be executed raises :class:`TaskError`.
+
+    ``cache``: tasks sampled before, found by the machine, the file's label and the task's spec
+    (a task of sampled moves, which read files, is always sampled again); a task found there
+    counts its samples against ``max_samples`` as a whole.
+    """
     budget = SampleBudget(max_samples)
-    return [build_task(machine, spec, f"{tasks.source}: task {spec.name!r}", budget) for spec in tasks.spec.task]
+    out = []
+    for spec in tasks.spec.task:
+        where = f"{tasks.source}: task {spec.name!r}"
+        if cache is None or any(isinstance(move, Sampled) for move in spec.move):
+            out.append(build_task(machine, spec, where, budget))
+            continue
+        key = (machine.identity, where, spec.model_dump_json())
+        task, kept = cache.get(key, lambda spec=spec, where=where: build_task(machine, spec, where, budget))
+        if kept:
+            budget.take_rows(task.t.size, where)
+        out.append(task)
+    return out
 
 
 #: A move whose every coordinate travels less than this (m or rad) is negligible: it is sampled as

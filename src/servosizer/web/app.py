@@ -31,6 +31,7 @@ from servosizer import __version__
 from servosizer.io.summaries import SizingSummary
 from servosizer.io.toml_input import leaves, parse_toml
 from servosizer.model.names import MOTOR_NAMES
+from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError
 from servosizer.report.bundle import report_files
 from servosizer.report.html import figures_js, plotly_js
@@ -197,7 +198,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
     # The responses of the tasks' stretches (rest to rest) already evaluated: an edit of one move
     # evaluates that move again, a repeated request nothing (the answers are those without it); and
     # the last sizings, which a gain edit of the simulation view simulates again without sizing.
-    memory = _Memory(ResponseCache(), RecentSizings())
+    memory = _Memory(ResponseCache(), RecentSizings(), SampledTasks())
 
     async def compute(body: SizingRequest | None, what: str) -> Response:
         """Run ``what`` on the request's documents: JSON back, or the file of a download."""
@@ -277,6 +278,7 @@ class _Memory:
 
     responses: ResponseCache
     sizings: RecentSizings
+    tasks: SampledTasks  # the tasks sampled for them (an edit samples only the task it edits)
 
 
 def _run(
@@ -288,11 +290,11 @@ def _run(
     memory: _Memory,
 ) -> dict[str, Any] | Response:
     if what == "frames":  # the tasks alone: no sizing
-        return {"frames": service.task_frames(documents)}
+        return {"frames": service.task_frames(documents, memory.tasks)}
     # The sizing of these documents, options and pins: the last few are kept (a simulation after the
     # diagrams, a gain edit, a download of what is on screen size nothing again).
     key = body.model_dump_json(exclude={"simulation"})
-    sized = memory.sizings.get(key, lambda: service.size(documents, options, pinned, memory.responses))
+    sized = memory.sizings.get(key, lambda: service.size(documents, options, pinned, memory.responses, memory.tasks))
     if what == "simulation":
         return simulation_answer(sized, documents, body.simulation or SimulationRequest())
     sizing, machine = sized.sizing, sized.machine

@@ -14,6 +14,7 @@ from servosizer.io.errors import InputError
 from servosizer.io.toml_input import parse_toml, read_toml
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.model.schema import ModelError, parse_model
+from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError, parse_tasks
 from servosizer.motion.task_motion import TaskMotion, task_motions
 from servosizer.report.plot_data import motion_frames
@@ -74,17 +75,20 @@ def size(
     options: SizingOptions | None = None,
     pinned: dict[int, Pin] | None = None,
     cache: ResponseCache | None = None,
+    tasks_cache: SampledTasks | None = None,
 ) -> tuple[Sizing, Machine]:
     """The sizing of the documents, as ``servosizer size`` does it (``pinned``: parts fixed per axis;
-    ``cache``: the responses of earlier requests, of which the stretches of the task left unedited are used)."""
+    ``cache``: the responses of earlier requests, of which the stretches of the task left unedited are used;
+    ``tasks_cache``: the tasks sampled for them, of which those left unedited are used)."""
     machine = machine_for(documents.model, documents.sources.model)
     catalog = parse_catalog(documents.catalog, documents.sources.catalog)
-    tasks = sampled_tasks(machine, documents)
+    tasks = sampled_tasks(machine, documents, tasks_cache)
     return select_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache), machine
 
 
-def sampled_tasks(machine: Machine, documents: Documents) -> list[TaskMotion]:
-    """The request's tasks sampled, within the request's limits of tasks, moves and samples."""
+def sampled_tasks(machine: Machine, documents: Documents, cache: SampledTasks | None = None) -> list[TaskMotion]:
+    """The request's tasks sampled, within the request's limits of tasks, moves and samples (``cache``:
+    tasks sampled before, taken where unedited)."""
     task_file = parse_tasks(documents.task, documents.sources.tasks, max_samples=MAX_REQUEST_SAMPLES)
     specs = task_file.spec.task
     moves = sum(len(task.move) for task in specs)
@@ -95,13 +99,13 @@ def sampled_tasks(machine: Machine, documents: Documents) -> list[TaskMotion]:
                 "size this task file with the command line",
                 file=documents.sources.tasks,
             )
-    return task_motions(machine, task_file, MAX_REQUEST_SAMPLES)
+    return task_motions(machine, task_file, MAX_REQUEST_SAMPLES, cache)
 
 
-def task_frames(documents: Documents) -> list[dict[str, Any]]:
+def task_frames(documents: Documents, cache: SampledTasks | None = None) -> list[dict[str, Any]]:
     """The manipulator's bodies along each task (the 3D view's frames): the tasks alone, no sizing."""
     machine = machine_for(documents.model, documents.sources.model)
-    return motion_frames(machine, sampled_tasks(machine, documents))
+    return motion_frames(machine, sampled_tasks(machine, documents, cache))
 
 
 def choices(documents: Documents) -> dict[str, dict[str, list[str]]]:
