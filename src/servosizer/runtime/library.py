@@ -137,6 +137,13 @@ class CompiledFunction:
             self._run(arrays, out, n, threads, scalar)
         return out[0] if single else out
 
+    def run_prepared(self, arrays: list[np.ndarray], out: np.ndarray) -> None:
+        """Evaluate into ``out`` (N, m) on one core, the inputs already as :meth:`__call__` leaves them
+        (one float64 (N, k) array per input block, strides of whole elements): for a caller that runs
+        the function many times on arrays it has checked once."""
+        if out.shape[0]:
+            self._run(arrays, out, out.shape[0], 1, False)
+
     def _run(self, arrays: list[np.ndarray], out: np.ndarray, n: int, threads: int | None, scalar: bool) -> None:
         function = self._scalar if scalar else self._batch
         k = len(arrays)

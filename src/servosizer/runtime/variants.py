@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..io.errors import InputError
 from .drives import DriveParameters
 from .library import CompiledFunction, default_threads
 from .options import DynamicsOptions, friction_speeds, report_rest_speeds
@@ -57,6 +58,15 @@ def per_drive(
     shared_payload = options.payload_kg is None or np.ndim(options.payload_kg) == 0
     local = threading.local()
     rest_rows = np.flatnonzero(changed)  # the samples evaluated at the one-sided limit
+    # The parametric code's model blocks, one row for all (as Machine.run adds them).
+    model_rows = [
+        np.broadcast_to(machine.model_inputs[block], (n, len(elements))) for block, elements in function.info.inputs[5:]
+    ]
+    plans: dict[frozenset[str], tuple[tuple[str, ...], list[int]]] = {}  # kept columns, and where they are
+    for keep in wanted.values():
+        if keep is not None and frozenset(keep) not in plans:
+            kept = tuple(name for name in names if name in keep)
+            plans[frozenset(keep)] = (kept, [names.index(name) for name in kept])
 
     def drive_block(drive: DriveParameters) -> np.ndarray:
         if not shared_payload:
@@ -68,21 +78,21 @@ def per_drive(
 
     def evaluate(key: tuple) -> Result:
         drive, index = key
-        accelerations = inputs[2] if index is None else np.asfortranarray(qdd_per_drive[index])  # type: ignore[index]
+        accelerations = inputs[2] if index is None else np.asfortranarray(qdd_per_drive[index], dtype=float)  # type: ignore[index]
         keep = wanted[key]
-        out = None
-        if keep is not None:
-            out = getattr(local, "out", None)
-            if out is None:
-                out = local.out = np.empty((len(names), n)).T
-        array = machine.run(
-            function, *inputs[:2], accelerations, drive_block(drive), friction_block, threads=1, out=out
-        )
         if keep is None:
+            array = machine.run(function, *inputs[:2], accelerations, drive_block(drive), friction_block, threads=1)
             report_rest_speeds(array, names, changed)
             return Result(array, names)
-        kept = tuple(name for name in names if name in keep)
-        result = Result(array[:, [names.index(name) for name in kept]], kept)
+        out = getattr(local, "out", None)
+        if out is None:
+            out = local.out = np.empty((len(names), n)).T
+        if accelerations.shape != (n, 6):
+            raise InputError(f"{function.info.name}: the accelerations of variant {index} must have shape ({n}, 6)")
+        # The shared inputs were checked once above: each variant runs without the call's checks.
+        function.run_prepared([*inputs[:2], accelerations, drive_block(drive), friction_block, *model_rows], out)
+        kept, where = plans[frozenset(keep)]
+        result = Result(out[:, where], kept)
         report_rest_speeds(result.array, kept, changed, rest_rows)
         return result
 
