@@ -15,6 +15,7 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.report.summary import summary_dict
 from servosizer.runtime import DriveParameters
 from servosizer.sizing.demand import evaluate_task
+from servosizer.sizing.evaluator import Evaluator
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.response import axis_responses
 from servosizer.sizing.response_cache import ResponseCache, stretches
@@ -120,3 +121,30 @@ def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(
     assert [t.t.size for t in task_motions(machine, task_file, total, cache)] == [t.t.size for t in first]
     with pytest.raises(TaskError, match="limit"):  # the kept tasks count against the limit as before
         task_motions(machine, task_file, total - 1, cache)
+
+
+def test_the_deciding_pass_evaluates_the_edited_task_only_where_the_unedited_one_does_not_decide(
+    documents, monkeypatch
+):
+    """The selection's first pass only decides: with the unedited task's responses at hand it reads them
+    first, and evaluates the edited task only for the transmissions where some candidate passes on the
+    unedited one; the answer is the same as without any cache."""
+    cache, tasks = ResponseCache(), SampledTasks()
+    _summary(documents, cache, tasks)
+    task = copy.deepcopy(documents.task)
+    task["task"][0]["move"][0]["acceleration_m_s2"] = 3.5
+    edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
+    plain = _summary(edited)
+    evaluated: list[tuple[bool, int, int]] = []
+    evaluate = Evaluator._evaluate
+
+    def recording(self, keys, task_index):
+        evaluated.append((self.lazy, task_index, len(keys)))
+        return evaluate(self, keys, task_index)
+
+    monkeypatch.setattr(Evaluator, "_evaluate", recording)
+    assert _summary(edited, cache, tasks) == plain
+    lazy = [(task_index, count) for is_lazy, task_index, count in evaluated if is_lazy]
+    everything = max(count for _, _, count in evaluated)  # a full pass evaluates every transmission at once
+    edited_task = sum(count for task_index, count in lazy if task_index == 0)
+    assert 0 < edited_task < everything / 2, evaluated

@@ -17,7 +17,7 @@ from .kinds import CHECKS, completing, report_order, stage_groups, transmission_
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext
-from .response import AxisResponse, axis_responses, response_key
+from .response import AxisResponse, axis_responses, held_responses, response_key, task_digest
 from .response_cache import ResponseCache
 from .transmission import Transmission
 
@@ -34,12 +34,17 @@ class Evaluator:
         drive: DriveParameters,
         pinned: dict[int, Pin] | None = None,
         cache: ResponseCache | None = None,
+        lazy: bool = False,
     ) -> None:
         self.machine, self.tasks, self.catalog, self.options, self.drive = machine, tasks, catalog, options, drive
         self.pinned = pinned or {}
         self.cache = cache
-        self._responses: dict[tuple, list[AxisResponse]] = {}
-        self._by_transmission: dict[tuple[int, str], list[AxisResponse]] = {}  # each with its own transmission
+        self.lazy = lazy
+        self._wanted: dict[tuple, tuple[Transmission, float | None]] = {}  # every response key: its request
+        self._per_task: dict[tuple, list[AxisResponse | None]] = {}  # by response key, per task (None: not yet)
+        self._digests: dict[int, bytes] = {}
+        # each transmission's own responses per task (None: not yet), with the transmission they are for
+        self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))
         self._batches: dict[tuple[str, int], CheckBatch] = {}  # (check, id of a response kept above)
         self._mechanical_groups = stage_groups("mechanical")
@@ -55,36 +60,91 @@ class Evaluator:
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
         """Every task's response with ``transmission``: computed once per lead or ratio and friction
-        (and evaluated at the rotor itself where the axis's motor is pinned: half the work). The
-        first call computes those of every transmission the axes may take, in one batch per task."""
-        if not self._responses:
-            self._compute_responses()
-        mine = self._by_transmission.get((transmission.axis, transmission.name))
-        if mine is None or not _same(mine[0].transmission, transmission):
-            cached = self._responses[self._response_key(transmission)]
-            if not _same(cached[0].transmission, transmission):
-                cached = [response.sharing(transmission) for response in cached]
-            mine = self._by_transmission[(transmission.axis, transmission.name)] = cached
-        return mine
+        (and evaluated at the rotor itself where the axis's motor is pinned: half the work)."""
+        return [self.response_on(transmission, k) for k in range(len(self.tasks))]
+
+    def response_on(self, transmission: Transmission, task: int) -> AxisResponse:
+        """Task ``task``'s response with ``transmission``.
+
+        The first call computes them: those of every transmission the axes may take, in one batch
+        per task; or, ``lazy`` (a pass that only decides), those of the tasks the cache holds (left
+        unedited since the sizing before; with a cache that holds none, all of them), and the others
+        when first asked: the first task an axis reads for every transmission of the axis at once
+        (each of its candidates reads it), another task for one transmission (a candidate that
+        passes on the first).
+        """
+        key = (transmission.axis, transmission.name)
+        entry = self._by_transmission.get(key)
+        if entry is None or not _same(entry[0], transmission):
+            entry = self._by_transmission[key] = (transmission, [None] * len(self.tasks))
+        mine = entry[1]
+        if mine[task] is None:
+            base = self._base(self._response_key(transmission), task)
+            mine[task] = base if _same(base.transmission, transmission) else base.sharing(transmission)
+        return mine[task]  # type: ignore[return-value]
+
+    def _task_order(self, transmission: Transmission) -> list[int]:
+        """The tasks, those whose response with ``transmission`` is at hand first."""
+        if not self._wanted:
+            self._start()
+        found = self._per_task[self._response_key(transmission)]
+        return sorted(range(len(self.tasks)), key=lambda k: found[k] is None)
 
     def _response_key(self, transmission: Transmission) -> tuple:
         pin = self.pinned.get(transmission.axis, Pin())
         rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
         return (*response_key(transmission), rotor)
 
-    def _compute_responses(self) -> None:
-        wanted: dict[tuple, tuple[Transmission, float | None]] = {}
+    def _base(self, key: tuple, task: int) -> AxisResponse:
+        if not self._wanted:
+            self._start()
+        found = self._per_task[key]
+        if found[task] is None:
+            axis = key[0]
+            mine = [k for k in self._wanted if k[0] == axis]
+            read = any(r is not None for k in mine for r in self._per_task[k])
+            self._evaluate([k for k in mine if self._per_task[k][task] is None] if not read else [key], task)
+        return found[task]  # type: ignore[return-value]
+
+    def _start(self) -> None:
         for axis in range(6):
             for transmission in self.transmissions(axis):
                 key = self._response_key(transmission)
-                wanted.setdefault(key, (transmission, key[-1]))
-        requests = list(wanted.values())
-        per_task = [
-            axis_responses(self.machine, task, self.drive, requests, self.options.friction, self.cache)
-            for task in self.tasks
-        ]
-        for k, key in enumerate(wanted):
-            self._responses[key] = [responses[k] for responses in per_task]
+                self._wanted.setdefault(key, (transmission, key[-1]))
+        self._per_task = {key: [None] * len(self.tasks) for key in self._wanted}
+        held: list[list[AxisResponse | None]] = []
+        if self.lazy and self.cache is not None:
+            requests = list(self._wanted.values())
+            held = [
+                held_responses(self.machine, motion, self.drive, requests, self.options.friction, self.cache, digest)
+                for motion, digest in ((m, self._digest(k)) for k, m in enumerate(self.tasks))
+            ]
+        if not self.lazy or (self.cache is not None and not any(r is not None for rs in held for r in rs)):
+            # Everything at once: a pass that keeps its candidates, or the first sizing a cache sees
+            # (which it then holds whole for the next: a repeated request evaluates nothing).
+            for task in range(len(self.tasks)):
+                self._evaluate(list(self._wanted), task)
+            return
+        for task, responses in enumerate(held):
+            for key, response in zip(self._wanted, responses, strict=True):
+                self._per_task[key][task] = response
+            if any(response is not None for response in responses):  # a task left unedited: all of it
+                self._evaluate([key for key in self._wanted if self._per_task[key][task] is None], task)
+
+    def _evaluate(self, keys: list[tuple], task: int) -> None:
+        """The responses of ``keys`` on task ``task`` (those the cache holds whole taken from it)."""
+        requests = [self._wanted[key] for key in keys]
+        digest = self._digest(task) if self.cache is not None else None
+        made = axis_responses(
+            self.machine, self.tasks[task], self.drive, requests, self.options.friction, self.cache, digest
+        )
+        for key, response in zip(keys, made, strict=True):
+            self._per_task[key][task] = response
+
+    def _digest(self, task: int) -> bytes:
+        if task not in self._digests:
+            self._digests[task] = task_digest(self.tasks[task])
+        return self._digests[task]
 
     def contexts(
         self,
@@ -170,10 +230,12 @@ class Evaluator:
         reads only their own checks: it finds the same parts whatever the motor's checks give),
         and last the motor's own checks (those that build its torque's envelopes).
         """
-        responses = self.responses(transmission)
         index = self._motors.index.get(motor.name)
-        if index is not None and not all(self._batched_passing(response)[index] for response in responses):
-            return None
+        if index is not None:
+            for task in self._task_order(transmission):  # another task's response may not be needed
+                if not self._batched_passing(self.response_on(transmission, task))[index]:
+                    return None
+        responses = self.responses(transmission)
         contexts = self.contexts(motor, transmission)
         first = self._decided(self._deciding[0], motor, responses, contexts, index)
         if first is None:

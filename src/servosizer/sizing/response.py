@@ -142,6 +142,7 @@ def axis_responses(
     requests: list[tuple[Transmission, float | None]],
     friction: Friction,
     cache: ResponseCache | None = None,
+    digest: bytes | None = None,
 ) -> list[AxisResponse]:
     """The response of each (transmission, rotor) over ``task``, the other axes as in ``drive``.
 
@@ -150,18 +151,49 @@ def axis_responses(
     With a rotor inertia (one motor only, e.g. a pinned one) the figures are evaluated at that
     rotor directly and the slopes are zero: the response then holds for that motor alone; with
     None, at J_a = 0 and J_a = 1e-4 kg·m², whose difference is the slope. A run of identical
-    samples (a dwell) is evaluated once; with a ``cache``, only the stretches of the task (from
-    rest to rest) that it does not hold for this drive are evaluated.
+    samples (a dwell) is evaluated once. With a ``cache``, a request's response to a task it holds
+    whole is taken as it is, and of the others only the stretches of the task (from rest to rest)
+    it does not hold for this drive are evaluated (``digest``: :func:`task_digest`, when known).
     """
-    context = (machine.identity, drive, friction, tuple(_request_key(request) for request in requests))
     if cache is None:
-        return _responses(machine, task, drive, requests, friction, context, None)
-    responses = cache.whole(
-        (context, _task_digest(task)),
-        lambda: _responses(machine, task, drive, requests, friction, context, cache),
-        lambda made: sum(response.nbytes for response in made),
-    )
-    return [response if response.task is task else response.on(task) for response in responses]
+        return _responses(machine, task, drive, requests, friction, None, [])
+    contexts = _contexts(machine, drive, friction, requests)
+    digest = task_digest(task) if digest is None else digest
+    found = cache.responses(contexts, digest)
+    missing = [k for k, response in enumerate(found) if response is None]
+    if missing:
+        made = _responses(
+            machine, task, drive, [requests[k] for k in missing], friction, cache, [contexts[k] for k in missing]
+        )
+        cache.keep_responses([contexts[k] for k in missing], digest, made, [response.nbytes for response in made])
+        for k, response in zip(missing, made, strict=True):
+            found[k] = response
+    return [_on(response, task) for response in found]  # type: ignore[arg-type]
+
+
+def held_responses(
+    machine: Machine,
+    task: TaskMotion,
+    drive: DriveParameters,
+    requests: list[tuple[Transmission, float | None]],
+    friction: Friction,
+    cache: ResponseCache,
+    digest: bytes,
+) -> list[AxisResponse | None]:
+    """The responses ``cache`` holds whole for ``task`` (None where it does not): nothing is evaluated."""
+    found = cache.responses(_contexts(machine, drive, friction, requests), digest)
+    return [None if response is None else _on(response, task) for response in found]  # type: ignore[arg-type]
+
+
+def _on(response: AxisResponse, task: TaskMotion) -> AxisResponse:
+    return response if response.task is task else response.on(task)
+
+
+def _contexts(
+    machine: Machine, drive: DriveParameters, friction: Friction, requests: list[tuple[Transmission, float | None]]
+) -> list[tuple]:
+    """What each request's figures depend on besides the samples (the cache's contexts)."""
+    return [(machine.identity, drive, friction, _request_key(request)) for request in requests]
 
 
 def _responses(
@@ -170,22 +202,26 @@ def _responses(
     drive: DriveParameters,
     requests: list[tuple[Transmission, float | None]],
     friction: Friction,
-    context: tuple,
     cache: ResponseCache | None,
+    contexts: list[tuple],
 ) -> list[AxisResponse]:
-    """:func:`axis_responses` of a task not held whole by the cache (its stretches may be)."""
+    """:func:`axis_responses` of requests the cache does not hold whole for ``task`` (their stretches may be)."""
     rows, spread = _distinct_samples(task)
     state = RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows])
-    if cache is None:
-        figures = _row_figures(machine, state, drive, requests, friction)
-    else:
-        figures = cache.figures(context, state, lambda part: _row_figures(machine, part, drive, requests, friction))
     ends = [0, -1]
     held_state = RowState(task.q[ends], np.zeros((2, 6)), np.zeros((2, 6)), task.payload_kg[ends])
+
+    def figures_of(part: RowState, which: list[int]) -> list[dict[str, np.ndarray | None]]:
+        return _row_figures(machine, part, drive, [requests[k] for k in which], friction)
+
+    def held_of(which: list[int]) -> list[Result]:
+        return _held(machine, held_state, drive, [requests[k] for k in which], friction)
+
+    everything = list(range(len(requests)))
     if cache is None:
-        helds = _held(machine, held_state, drive, requests, friction)
+        figures, helds = figures_of(state, everything), held_of(everything)
     else:
-        helds = cache.held(context, held_state, lambda: _held(machine, held_state, drive, requests, friction))
+        figures, helds = cache.figures(contexts, state, figures_of), cache.held(contexts, held_state, held_of)
     out = []
     for (transmission, _), held, own in zip(requests, helds, figures, strict=True):
         n = str(transmission.axis + 1)
@@ -203,7 +239,7 @@ def _responses(
     return out
 
 
-def _task_digest(task: TaskMotion) -> bytes:
+def task_digest(task: TaskMotion) -> bytes:
     """What a task's responses read of it, hashed: its samples, times, name, repetition and required life."""
     digest = hashlib.blake2b(digest_size=16)
     for array in (task.t, task.q, task.qd, task.qdd, task.payload_kg):

@@ -47,8 +47,9 @@ class RowState:
 class ResponseCache:
     """Figures of task stretches by (context, samples), least recently used dropped beyond ``max_bytes``.
 
-    The context is what the figures depend on besides the samples: the machine, the drive, the
-    friction and the requests (transmissions and rotors). Safe to share between threads.
+    A context is what one request's figures depend on besides the samples: the machine, the drive,
+    the friction and the request (its transmission's lead or ratio and friction, and a rotor). Safe
+    to share between threads.
     """
 
     def __init__(self, max_bytes: int = 256 * 2**20) -> None:
@@ -60,44 +61,55 @@ class ResponseCache:
         self.misses = 0
 
     def figures(
-        self, context: Hashable, state: RowState, evaluate: Callable[[RowState], list[Figures]]
+        self,
+        contexts: list[Hashable],
+        state: RowState,
+        evaluate: Callable[[RowState, list[int]], list[Figures]],
     ) -> list[Figures]:
-        """Each request's figures over every row of ``state``: the stretches held come from the cache,
-        the others are evaluated together in one call of ``evaluate`` on their rows."""
+        """Each request's figures over every row of ``state`` (one context per request): the stretches
+        held come from the cache, the others are evaluated in one call of ``evaluate`` on their rows for
+        the requests that miss any (``evaluate(rows, requests)``: those requests' figures, in order)."""
         bounds = stretches(state.qd)
-        keys = [(context, state.take(slice(a, b)).digest()) for a, b in bounds]
-        found = [self._get(key) for key in keys]
-        missing = [k for k, entry in enumerate(found) if entry is None]
+        digests = [state.take(slice(a, b)).digest() for a, b in bounds]
+        found = [[self._get((context, digest)) for digest in digests] for context in contexts]
+        missing = [r for r, parts in enumerate(found) if any(part is None for part in parts)]
         if missing:
-            rows = np.concatenate([np.arange(*bounds[k]) for k in missing])
-            evaluated = evaluate(state.take(rows))
-            offset = 0
-            for k in missing:
-                size = bounds[k][1] - bounds[k][0]
-                part = [_slice(figures, offset, offset + size) for figures in evaluated]
-                offset += size
-                found[k] = part
-                self._put(keys[k], part, sum(_size(f) for f in part))
-        return [_join([stretch[r] for stretch in found]) for r in range(len(found[0]))]  # type: ignore[index]
+            gaps = [k for k in range(len(bounds)) if any(found[r][k] is None for r in missing)]
+            rows = np.concatenate([np.arange(*bounds[k]) for k in gaps])
+            for r, figures in zip(missing, evaluate(state.take(rows), missing), strict=True):
+                offset = 0
+                for k in gaps:
+                    size = bounds[k][1] - bounds[k][0]
+                    if found[r][k] is None:
+                        part = found[r][k] = _slice(figures, offset, offset + size)
+                        self._put((contexts[r], digests[k]), part, _size(part))
+                    offset += size
+        return [_join(parts) for parts in found]  # type: ignore[arg-type]
 
-    def whole(self, key: Hashable, build: Callable[[], list], size: Callable[[list], int]) -> list:
-        """What ``build`` makes of a whole task (its responses), kept by ``key``: a task left unedited
-        gets back the very objects of the last sizing, with the figures they computed when first read."""
-        key = ("whole", key)
-        entry = self._get(key)
-        if entry is None:
-            entry = build()
-            self._put(key, entry, size(entry))
-        return entry  # type: ignore[return-value]
+    def held(
+        self, contexts: list[Hashable], state: RowState, evaluate: Callable[[list[int]], list[Result]]
+    ) -> list[Result]:
+        """Each request's results of the held poses, evaluated once per context and poses."""
+        digest = state.digest()
+        found = [self._get(("held", context, digest)) for context in contexts]
+        missing = [r for r, entry in enumerate(found) if entry is None]
+        if missing:
+            for r, result in zip(missing, evaluate(missing), strict=True):
+                found[r] = result
+                self._put(("held", contexts[r], digest), result, result.array.nbytes)
+        return found  # type: ignore[return-value]
 
-    def held(self, context: Hashable, state: RowState, evaluate: Callable[[], list[Result]]) -> list[Result]:
-        """The held poses' results, evaluated once per context and poses."""
-        key = ("held", context, state.digest())
-        entry = self._get(key)
-        if entry is None:
-            entry = evaluate()
-            self._put(key, entry, sum(r.array.nbytes for r in entry))
-        return entry  # type: ignore[return-value]
+    def responses(self, contexts: list[Hashable], task_digest: bytes) -> list[object | None]:
+        """Each request's response to a whole task (None where not held): a task left unedited gets back
+        the very objects of the last sizing, with the figures they computed when first read."""
+        return [self._get(("whole", context, task_digest)) for context in contexts]
+
+    def keep_responses(
+        self, contexts: list[Hashable], task_digest: bytes, responses: list[object], sizes: list[int]
+    ) -> None:
+        """Keep each request's response to a whole task (see :meth:`responses`)."""
+        for context, response, size in zip(contexts, responses, sizes, strict=True):
+            self._put(("whole", context, task_digest), response, size)
 
     def _get(self, key: tuple) -> object | None:
         with self._lock:
