@@ -46,7 +46,6 @@ class Evaluator:
         # each transmission's own responses per task (None: not yet), with the transmission they are for
         self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))
-        self._batches: dict[tuple[str, int], CheckBatch] = {}  # (check, id of a response kept above)
         self._mechanical_groups = stage_groups("mechanical")
         mechanical = [check for group in self._mechanical_groups for check in group]
         self._batched = [check for check in mechanical if check.batch is not None]
@@ -55,7 +54,6 @@ class Evaluator:
             tuple(c for c in ranked if not _motor_own(c)),
             tuple(c for c in ranked if _motor_own(c)),
         )
-        self._passing: dict[int, np.ndarray] = {}  # id of a response kept above: the motors passing its batches
         self._transmissions: dict[int, list[Transmission]] = {}
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
@@ -203,22 +201,27 @@ class Evaluator:
         return out, True, contexts
 
     def _batch(self, check: Check, response: AxisResponse) -> CheckBatch:
-        """``check`` for every catalog motor on ``response`` (made once per response)."""
-        key = (check.name, id(response))
-        batch = self._batches.get(key)
+        """``check`` for every catalog motor on ``response``: made once per response, options and motors
+        (kept with the response: a response the cache holds brings its batches to the next sizing)."""
+        kept = response.__dict__.setdefault("_batches", {})
+        key = (check.name, self.options.losses, self.options.inertia_ratio_max, self._motors.key)
+        batch = kept.get(key)
         if batch is None:
             demand = response.shared_demand(self.options.losses)
-            batch = self._batches[key] = check.batch(MotorBatch(self._motors, demand, self.options.inertia_ratio_max))  # type: ignore[misc]
+            batch = kept[key] = check.batch(MotorBatch(self._motors, demand, self.options.inertia_ratio_max))  # type: ignore[misc]
         return batch
 
     def _batched_passing(self, response: AxisResponse) -> np.ndarray:
-        """Which catalog motors pass every batched check on ``response`` (one mask per response)."""
-        passing = self._passing.get(id(response))
+        """Which catalog motors pass every batched check on ``response`` (one mask per response, options
+        and motors, kept with it as its batches are)."""
+        kept = response.__dict__.setdefault("_batches", {})
+        key = ("passing", self.options.losses, self.options.inertia_ratio_max, self._motors.key)
+        passing = kept.get(key)
         if passing is None:
             passing = np.ones(len(self._motors.motors), dtype=bool)
             for check in self._batched:
                 passing &= self._batch(check, response).utilisation <= 1.0  # as CheckResult.passed reads it
-            self._passing[id(response)] = passing
+            kept[key] = passing
         return passing
 
     def decision(self, motor: Motor, transmission: Transmission) -> Candidate | None:

@@ -8,6 +8,7 @@ The single-motor checks are these batches of one, so the two cannot drift apart.
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
@@ -23,6 +24,12 @@ class MotorTable:
     """The ratings of a set of motors that the batched checks read, as arrays in the motors' order."""
 
     motors: tuple[Motor, ...]
+
+    @cached_property
+    def key(self) -> bytes:
+        """The motors by what the batched checks read of them, hashed (a kept batch is found by it)."""
+        figures = [(m.name, m.rotor_inertia_kg_m2, m.max_speed_rad_s, m.continuous_points_rpm_nm) for m in self.motors]
+        return hashlib.blake2b(repr(figures).encode(), digest_size=16).digest()
 
     @cached_property
     def index(self) -> dict[str, int]:
@@ -65,7 +72,11 @@ class CheckBatch:
     build: Callable[[int], CheckResult]
 
     def result(self, i: int) -> CheckResult:
-        return self.build(i)
+        """Motor ``i``'s result (built once)."""
+        built = self.__dict__.setdefault("_built", {})
+        if i not in built:
+            built[i] = self.build(i)
+        return built[i]
 
 
 def speed_batch(batch: MotorBatch) -> CheckBatch:
