@@ -17,7 +17,7 @@ from .kinds import CHECKS, completing, report_order, stage_groups, transmission_
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext
-from .response import AxisResponse, axis_responses, held_responses, response_key, task_digest
+from .response import AxisResponse, TaskSamples, axis_responses, held_responses, response_key
 from .response_cache import ResponseCache
 from .transmission import Transmission
 
@@ -42,7 +42,7 @@ class Evaluator:
         self.lazy = lazy
         self._wanted: dict[tuple, tuple[Transmission, float | None]] = {}  # every response key: its request
         self._per_task: dict[tuple, list[AxisResponse | None]] = {}  # by response key, per task (None: not yet)
-        self._digests: dict[int, bytes] = {}
+        self._samples: dict[int, TaskSamples] = {}  # per task, made when first evaluated
         # each transmission's own responses per task (None: not yet), with the transmission they are for
         self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))
@@ -114,8 +114,10 @@ class Evaluator:
         if self.lazy and self.cache is not None:
             requests = list(self._wanted.values())
             held = [
-                held_responses(self.machine, motion, self.drive, requests, self.options.friction, self.cache, digest)
-                for motion, digest in ((m, self._digest(k)) for k, m in enumerate(self.tasks))
+                held_responses(
+                    self.machine, motion, self.drive, requests, self.options.friction, self.cache, self._of(k).digest
+                )
+                for k, motion in enumerate(self.tasks)
             ]
         if not self.lazy or (self.cache is not None and not any(r is not None for rs in held for r in rs)):
             # Everything at once: a pass that keeps its candidates, or the first sizing a cache sees
@@ -132,17 +134,16 @@ class Evaluator:
     def _evaluate(self, keys: list[tuple], task: int) -> None:
         """The responses of ``keys`` on task ``task`` (those the cache holds whole taken from it)."""
         requests = [self._wanted[key] for key in keys]
-        digest = self._digest(task) if self.cache is not None else None
         made = axis_responses(
-            self.machine, self.tasks[task], self.drive, requests, self.options.friction, self.cache, digest
+            self.machine, self.tasks[task], self.drive, requests, self.options.friction, self.cache, self._of(task)
         )
         for key, response in zip(keys, made, strict=True):
             self._per_task[key][task] = response
 
-    def _digest(self, task: int) -> bytes:
-        if task not in self._digests:
-            self._digests[task] = task_digest(self.tasks[task])
-        return self._digests[task]
+    def _of(self, task: int) -> TaskSamples:
+        if task not in self._samples:
+            self._samples[task] = TaskSamples.of(self.tasks[task])
+        return self._samples[task]
 
     def contexts(
         self,

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -142,7 +143,7 @@ def axis_responses(
     requests: list[tuple[Transmission, float | None]],
     friction: Friction,
     cache: ResponseCache | None = None,
-    digest: bytes | None = None,
+    samples: TaskSamples | None = None,
 ) -> list[AxisResponse]:
     """The response of each (transmission, rotor) over ``task``, the other axes as in ``drive``.
 
@@ -153,17 +154,18 @@ def axis_responses(
     None, at J_a = 0 and J_a = 1e-4 kg·m², whose difference is the slope. A run of identical
     samples (a dwell) is evaluated once. With a ``cache``, a request's response to a task it holds
     whole is taken as it is, and of the others only the stretches of the task (from rest to rest)
-    it does not hold for this drive are evaluated (``digest``: :func:`task_digest`, when known).
+    it does not hold for this drive are evaluated (``samples``: the task's, when already made).
     """
+    samples = TaskSamples.of(task) if samples is None else samples
     if cache is None:
-        return _responses(machine, task, drive, requests, friction, None, [])
+        return _responses(machine, samples, drive, requests, friction, None, [])
     contexts = _contexts(machine, drive, friction, requests)
-    digest = task_digest(task) if digest is None else digest
+    digest = samples.digest
     found = cache.responses(contexts, digest)
     missing = [k for k, response in enumerate(found) if response is None]
     if missing:
         made = _responses(
-            machine, task, drive, [requests[k] for k in missing], friction, cache, [contexts[k] for k in missing]
+            machine, samples, drive, [requests[k] for k in missing], friction, cache, [contexts[k] for k in missing]
         )
         cache.keep_responses([contexts[k] for k in missing], digest, made, [response.nbytes for response in made])
         for k, response in zip(missing, made, strict=True):
@@ -198,7 +200,7 @@ def _contexts(
 
 def _responses(
     machine: Machine,
-    task: TaskMotion,
+    samples: TaskSamples,
     drive: DriveParameters,
     requests: list[tuple[Transmission, float | None]],
     friction: Friction,
@@ -206,10 +208,7 @@ def _responses(
     contexts: list[tuple],
 ) -> list[AxisResponse]:
     """:func:`axis_responses` of requests the cache does not hold whole for ``task`` (their stretches may be)."""
-    rows, spread = _distinct_samples(task)
-    state = RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows])
-    ends = [0, -1]
-    held_state = RowState(task.q[ends], np.zeros((2, 6)), np.zeros((2, 6)), task.payload_kg[ends])
+    task, spread, state, held_state = samples.task, samples.spread, samples.state, samples.held_state
 
     def figures_of(part: RowState, which: list[int]) -> list[dict[str, np.ndarray | None]]:
         return _row_figures(machine, part, drive, [requests[k] for k in which], friction)
@@ -237,6 +236,33 @@ def _responses(
             )
         )
     return out
+
+
+@dataclass(frozen=True)
+class TaskSamples:
+    """A task's samples as its responses are evaluated: the distinct rows (a dwell evaluated once), each
+    sample's index among them, the start and end poses held, and the task's digest; made once per
+    sizing pass and read by each of its evaluations (their stretches' digests kept on ``state``)."""
+
+    task: TaskMotion
+    spread: np.ndarray
+    state: RowState
+    held_state: RowState
+
+    @classmethod
+    def of(cls, task: TaskMotion) -> TaskSamples:
+        rows, spread = _distinct_samples(task)
+        ends = [0, -1]
+        return cls(
+            task,
+            spread,
+            RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows]),
+            RowState(task.q[ends], np.zeros((2, 6)), np.zeros((2, 6)), task.payload_kg[ends]),
+        )
+
+    @cached_property
+    def digest(self) -> bytes:
+        return task_digest(self.task)
 
 
 def task_digest(task: TaskMotion) -> bytes:

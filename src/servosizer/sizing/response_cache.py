@@ -15,6 +15,7 @@ import threading
 from collections import OrderedDict
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -43,6 +44,16 @@ class RowState:
             digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
         return digest.digest()
 
+    @cached_property
+    def stretches(self) -> list[tuple[int, int, bytes]]:
+        """Its stretches from rest to rest (:func:`stretches`), each with its samples' digest (made once)."""
+        return [(a, b, self.take(slice(a, b)).digest()) for a, b in stretches(self.qd)]
+
+    @cached_property
+    def held_digest(self) -> bytes:
+        """:meth:`digest`, made once (the held poses' key)."""
+        return self.digest()
+
 
 class ResponseCache:
     """Figures of task stretches by (context, samples), least recently used dropped beyond ``max_bytes``.
@@ -69,8 +80,8 @@ class ResponseCache:
         """Each request's figures over every row of ``state`` (one context per request): the stretches
         held come from the cache, the others are evaluated in one call of ``evaluate`` on their rows for
         the requests that miss any (``evaluate(rows, requests)``: those requests' figures, in order)."""
-        bounds = stretches(state.qd)
-        digests = [state.take(slice(a, b)).digest() for a, b in bounds]
+        bounds = [(a, b) for a, b, _ in state.stretches]
+        digests = [digest for _, _, digest in state.stretches]
         found = [[self._get((context, digest)) for digest in digests] for context in contexts]
         missing = [r for r, parts in enumerate(found) if any(part is None for part in parts)]
         if missing:
@@ -90,7 +101,7 @@ class ResponseCache:
         self, contexts: list[Hashable], state: RowState, evaluate: Callable[[list[int]], list[Result]]
     ) -> list[Result]:
         """Each request's results of the held poses, evaluated once per context and poses."""
-        digest = state.digest()
+        digest = state.held_digest
         found = [self._get(("held", context, digest)) for context in contexts]
         missing = [r for r, entry in enumerate(found) if entry is None]
         if missing:
