@@ -11,7 +11,7 @@ import numpy as np
 
 from ..io.errors import InputError
 from .drives import DriveParameters
-from .library import CompiledFunction, default_threads
+from .library import PARALLEL_MIN_SAMPLES, CompiledFunction, default_threads
 from .options import DynamicsOptions, friction_speeds, report_rest_speeds
 from .result import Result
 
@@ -96,6 +96,19 @@ def per_drive(
         report_rest_speeds(result.array, kept, changed, rest_rows)
         return result
 
-    with ThreadPoolExecutor(default_threads()) as pool:
-        results = dict(zip(wanted, pool.map(evaluate, wanted), strict=True))
+    variants = list(wanted)
+    threads = min(default_threads(), len(variants))
+    if threads <= 1 or n * len(variants) < PARALLEL_MIN_SAMPLES:  # too little to share: no threads started
+        results = {key: evaluate(key) for key in variants}
+    else:
+        # One share of the variants per thread (round robin), each thread running through its own:
+        # a task per variant would hand the interpreter's lock between the threads at every one.
+        shares = [variants[k::threads] for k in range(threads)]
+        with ThreadPoolExecutor(threads) as pool:
+            done = pool.map(lambda share: [evaluate(key) for key in share], shares)
+            results = {
+                key: result
+                for share, made in zip(shares, done, strict=True)
+                for key, result in zip(share, made, strict=True)
+            }
     return [results[key] for key in keys]
