@@ -108,14 +108,18 @@ class AxisResponse:
         """This response for another task of the same samples, times and figures (the same task sampled
         again): the figures it has computed kept."""
         other = replace(self, task=task)
-        other.__dict__.update({k: v for k, v in self.__dict__.items() if k.startswith("_")})
+        other.__dict__.update({k: v for k, v in self.__dict__.items() if k.startswith("_") and k != "_sharing"})
         return other
 
     def sharing(self, transmission: Transmission) -> AxisResponse:
         """This response for another transmission of the same :func:`response_key`: the same evaluation,
-        its motion demand shared."""
-        other = replace(self, transmission=transmission)
-        other.__dict__["_motion"] = self.__dict__.setdefault("_motion", {})
+        its motion demand shared; made once per transmission (kept here with the figures it computes,
+        for the next sizing that holds this response)."""
+        kept = self.__dict__.setdefault("_sharing", {})
+        other = kept.get(transmission.name)
+        if other is None or not (other.transmission is transmission or other.transmission == transmission):
+            other = kept[transmission.name] = replace(self, transmission=transmission)
+            other.__dict__["_motion"] = self.__dict__.setdefault("_motion", {})
         return other
 
 
