@@ -100,7 +100,8 @@ class AxisResponse:
 
     @property
     def nbytes(self) -> int:
-        """The memory of its arrays (a cache's measure)."""
+        """The memory of its arrays (a cache counts twice as much: the demands, batches and transmission
+        variants it keeps once read take about as much again)."""
         pairs = (self.torque_nm, self.through_nm, self.load_inertia, self.axial_force_n or ())
         return self.result.array.nbytes + self.held.array.nbytes + sum(x.nbytes for pair in pairs for x in pair)
 
@@ -171,7 +172,7 @@ def axis_responses(
         made = _responses(
             machine, samples, drive, [requests[k] for k in missing], friction, cache, [contexts[k] for k in missing]
         )
-        cache.keep_responses([contexts[k] for k in missing], digest, made, [response.nbytes for response in made])
+        cache.keep_responses([contexts[k] for k in missing], digest, made, [2 * response.nbytes for response in made])
         for k, response in zip(missing, made, strict=True):
             found[k] = response
     return [_on(response, task) for response in found]  # type: ignore[arg-type]
