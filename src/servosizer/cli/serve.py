@@ -55,6 +55,10 @@ def serve(model_path: str | None, task_path: str | None, catalog_path: str | Non
     # (about 17 ms of a sizing request).
     gc.collect()
     gc.freeze()
+    # A sizing makes some hundred thousand short-lived objects (check results, candidates): at the
+    # default threshold (700) the youngest generation is collected ~30 times a request (15-20 ms
+    # measured); at 50 000, about once (under 1 ms). The few cycles wait a little longer.
+    gc.set_threshold(50_000, 20, 10)
     uvicorn.run(app, host=host, port=port, log_level="warning")
 
 
