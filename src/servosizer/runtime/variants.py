@@ -11,12 +11,17 @@ import numpy as np
 
 from ..io.errors import InputError
 from .drives import DriveParameters
-from .library import PARALLEL_MIN_SAMPLES, CompiledFunction, default_threads
+from .library import CompiledFunction, default_threads
 from .options import DynamicsOptions, friction_speeds, report_rest_speeds
 from .result import Result
 
 if TYPE_CHECKING:
     from .machine import Machine
+
+
+#: The fewest sample evaluations (samples x variants) a call shares between threads: starting the
+#: threads costs about as much as a thousand evaluations.
+_SHARED_MIN_EVALUATIONS = 4_000
 
 
 def per_drive(
@@ -98,7 +103,7 @@ def per_drive(
 
     variants = list(wanted)
     threads = min(default_threads(), len(variants))
-    if threads <= 1 or n * len(variants) < PARALLEL_MIN_SAMPLES:  # too little to share: no threads started
+    if threads <= 1 or n * len(variants) < _SHARED_MIN_EVALUATIONS:  # too little to share: no threads started
         results = {key: evaluate(key) for key in variants}
     else:
         # One share of the variants per thread (round robin), each thread running through its own:

@@ -35,6 +35,7 @@ class Evaluator:
         pinned: dict[int, Pin] | None = None,
         cache: ResponseCache | None = None,
         lazy: bool = False,
+        samples: dict[int, TaskSamples] | None = None,
     ) -> None:
         self.machine, self.tasks, self.catalog, self.options, self.drive = machine, tasks, catalog, options, drive
         self.pinned = pinned or {}
@@ -42,7 +43,8 @@ class Evaluator:
         self.lazy = lazy
         self._wanted: dict[tuple, tuple[Transmission, float | None]] = {}  # every response key: its request
         self._per_task: dict[tuple, list[AxisResponse | None]] = {}  # by response key, per task (None: not yet)
-        self._samples: dict[int, TaskSamples] = {}  # per task, made when first evaluated
+        # per task, made when first evaluated (``samples``: shared by the passes of one selection)
+        self._samples: dict[int, TaskSamples] = {} if samples is None else samples
         # each transmission's own responses per task (None: not yet), with the transmission they are for
         self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))

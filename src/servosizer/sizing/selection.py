@@ -193,13 +193,14 @@ def select_drivetrains(
     drive = _pinned_drive(machine, catalog, base, pinned)
     history: list[tuple] = []
     drives: list[DriveParameters] = []
+    samples: dict = {}  # each task's samples as the passes evaluate them (made once)
     for iteration in range(options.max_iterations):
         # The first pass is on the starting drive, rarely the chosen parts' own: only its choice is
         # wanted (and only the responses it reads are evaluated). The later ones are expected to
         # settle, and keep every candidate tried. The runner-up (the next larger motor that passes)
         # is looked for once the choice has settled.
         decide = iteration == 0
-        evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=decide)
+        evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=decide, samples=samples)
         selections = [select_axis(evaluator, axis, runner_up=False, decide=decide) for axis in range(6)]
         choice = tuple(s.chosen.drivetrain.names() if s.chosen else None for s in selections)
         if on_iteration is not None:
