@@ -12,7 +12,7 @@ import urllib.error
 import urllib.request
 from collections.abc import Iterator
 
-from servosizer.web.app import create_app
+from servosizer.web.app import create_app, settle_collector
 from servosizer.web.service import Documents
 
 
@@ -55,6 +55,7 @@ def running_server(defaults: Documents) -> Iterator[str]:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
     config = uvicorn.Config(create_app(defaults), host="127.0.0.1", port=port, log_level="warning")
+    settle_collector()  # as servosizer serve does
     instance = uvicorn.Server(config)
     thread = threading.Thread(target=instance.run, daemon=True)
     thread.start()

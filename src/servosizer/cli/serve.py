@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import gc
 import ipaddress
 import socket
 
@@ -37,7 +36,7 @@ def serve(model_path: str | None, task_path: str | None, catalog_path: str | Non
     """
     import uvicorn
 
-    from servosizer.web.app import create_app
+    from servosizer.web.app import create_app, settle_collector
     from servosizer.web.service import read_documents, summary
 
     _check_address(host, port)
@@ -50,15 +49,7 @@ def serve(model_path: str | None, task_path: str | None, catalog_path: str | Non
         )
     click.echo(f"servosizer workbench on http://{host}:{port}/ (Ctrl-C to stop)")
     app = create_app(defaults)
-    # What exists now (the modules, the compiled library, the defaults) lives as long as the server:
-    # kept out of the cyclic collector's passes, which otherwise walk it on every full collection
-    # (about 17 ms of a sizing request).
-    gc.collect()
-    gc.freeze()
-    # A sizing makes some hundred thousand short-lived objects (check results, candidates): at the
-    # default threshold (700) the youngest generation is collected ~30 times a request (15-20 ms
-    # measured); at 50 000, about once (under 1 ms). The few cycles wait a little longer.
-    gc.set_threshold(50_000, 20, 10)
+    settle_collector()
     uvicorn.run(app, host=host, port=port, log_level="warning")
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import datetime
+import gc
 import io
 import json
 import math
@@ -247,6 +248,21 @@ def create_app(defaults: service.Documents) -> FastAPI:
             return _error(RequestError(f"the upload is not UTF-8 text: {error}", field="upload"), 400)
 
     return app
+
+
+def settle_collector() -> None:
+    """Tune the cyclic garbage collector for a server that has started (call it once, before serving).
+
+    What exists now (the modules, the compiled library, the defaults) lives as long as the server:
+    it is frozen out of the collector's passes, which otherwise walk it on every full collection
+    (about 17 ms of a sizing request). A sizing makes some hundred thousand short-lived objects
+    (check results, candidates): at the default threshold (700) the youngest generation is
+    collected ~30 times a request (15-20 ms measured), at 50 000 about once (under 1 ms); the few
+    cycles wait a little longer.
+    """
+    gc.collect()
+    gc.freeze()
+    gc.set_threshold(50_000, 20, 10)
 
 
 def _json_values(data: dict[str, Any]) -> dict[str, Any]:
