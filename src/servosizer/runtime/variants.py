@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import threading
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import TYPE_CHECKING
 
@@ -67,11 +67,7 @@ def per_drive(
     model_rows = [
         np.broadcast_to(machine.model_inputs[block], (n, len(elements))) for block, elements in function.info.inputs[5:]
     ]
-    plans: dict[frozenset[str], tuple[tuple[str, ...], list[int]]] = {}  # kept columns, and where they are
-    for keep in wanted.values():
-        if keep is not None and frozenset(keep) not in plans:
-            kept = tuple(name for name in names if name in keep)
-            plans[frozenset(keep)] = (kept, [names.index(name) for name in kept])
+    plans = _column_plans(names, wanted.values())
 
     def drive_block(drive: DriveParameters) -> np.ndarray:
         if not shared_payload:
@@ -101,19 +97,37 @@ def per_drive(
         report_rest_speeds(result.array, kept, changed, rest_rows)
         return result
 
-    variants = list(wanted)
-    threads = min(default_threads(), len(variants))
-    if threads <= 1 or n * len(variants) < _SHARED_MIN_EVALUATIONS:  # too little to share: no threads started
-        results = {key: evaluate(key) for key in variants}
-    else:
-        # One share of the variants per thread (round robin), each thread running through its own:
-        # a task per variant would hand the interpreter's lock between the threads at every one.
-        shares = [variants[k::threads] for k in range(threads)]
-        with ThreadPoolExecutor(threads) as pool:
-            done = pool.map(lambda share: [evaluate(key) for key in share], shares)
-            results = {
-                key: result
-                for share, made in zip(shares, done, strict=True)
-                for key, result in zip(share, made, strict=True)
-            }
+    results = _shared(evaluate, list(wanted), n)
     return [results[key] for key in keys]
+
+
+def _column_plans(
+    names: Sequence[str], wanted: Iterable[set[str] | None]
+) -> dict[frozenset[str], tuple[tuple[str, ...], list[int]]]:
+    """For each set of columns asked for: those columns in the function's order, and where they are."""
+    plans: dict[frozenset[str], tuple[tuple[str, ...], list[int]]] = {}
+    for keep in wanted:
+        if keep is not None and frozenset(keep) not in plans:
+            kept = tuple(name for name in names if name in keep)
+            plans[frozenset(keep)] = (kept, [names.index(name) for name in kept])
+    return plans
+
+
+def _shared(evaluate: Callable[[tuple], Result], variants: list[tuple], n: int) -> dict[tuple, Result]:
+    """``evaluate`` of every variant (of ``n`` samples each), the variants shared between the cores.
+
+    One share per thread (round robin), each thread running through its own: a task per variant
+    would hand the interpreter's lock between the threads at every one. Too little to share
+    starts no threads.
+    """
+    threads = min(default_threads(), len(variants))
+    if threads <= 1 or n * len(variants) < _SHARED_MIN_EVALUATIONS:
+        return {key: evaluate(key) for key in variants}
+    shares = [variants[k::threads] for k in range(threads)]
+    with ThreadPoolExecutor(threads) as pool:
+        done = pool.map(lambda share: [evaluate(key) for key in share], shares)
+        return {
+            key: result
+            for share, made in zip(shares, done, strict=True)
+            for key, result in zip(share, made, strict=True)
+        }
