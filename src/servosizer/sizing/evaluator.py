@@ -243,14 +243,14 @@ class Evaluator:
                     return None
         responses = self.responses(transmission)
         contexts = self.contexts(motor, transmission)
-        first = self._decided(self._deciding[0], motor, responses, contexts, index)
+        first = self._decided(self._deciding[0], responses, contexts, index)
         if first is None:
             return None
         demands = [context.demand for context in contexts]
         completed, _, _ = self._complete(motor, transmission, first, demands, ())
         if completed is None:
             return None
-        last = self._decided(self._deciding[1], motor, responses, contexts, index)
+        last = self._decided(self._deciding[1], responses, contexts, index)
         if last is None:
             return None
         checks = {task: report_order(completed.checks[task] | last[task]) for task in completed.checks}
@@ -259,7 +259,6 @@ class Evaluator:
     def _decided(
         self,
         checks: tuple[Check, ...],
-        motor: Motor,
         responses: list[AxisResponse],
         contexts: list[CheckContext],
         index: int | None,

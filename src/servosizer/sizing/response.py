@@ -247,7 +247,7 @@ def _responses(
 class TaskSamples:
     """A task's samples as its responses are evaluated: the distinct rows (a dwell evaluated once), each
     sample's index among them, the start and end poses held, and the task's digest; made once per
-    sizing pass and read by each of its evaluations (their stretches' digests kept on ``state``)."""
+    selection and read by each of its evaluations (their stretches' digests kept on ``state``)."""
 
     task: TaskMotion
     spread: np.ndarray
@@ -256,6 +256,7 @@ class TaskSamples:
 
     @classmethod
     def of(cls, task: TaskMotion) -> TaskSamples:
+        """The samples of ``task`` (read, never written: the digests made of them are kept)."""
         rows, spread = _distinct_samples(task)
         ends = [0, -1]
         return cls(
