@@ -17,8 +17,8 @@ from .kinds import CHECKS, completing, report_order, stage_groups, transmission_
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext
-from .response import AxisResponse, TaskSamples, axis_responses, held_responses, response_key
-from .response_cache import ResponseCache
+from .response import AxisResponse, axis_responses, held_responses, response_key
+from .response_cache import ResponseCache, TaskSamples
 from .transmission import Transmission
 
 

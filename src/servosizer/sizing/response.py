@@ -8,9 +8,7 @@ candidate motor's figures on that transmission without evaluating the dynamics a
 
 from __future__ import annotations
 
-import hashlib
 from dataclasses import dataclass, replace
-from functools import cached_property
 from typing import Literal
 
 import numpy as np
@@ -19,7 +17,7 @@ from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
 from .check_result import AxisDemand
 from .demand import axis_demand
-from .response_cache import ResponseCache, RowState
+from .response_cache import ResponseCache, RowState, TaskSamples
 from .transmission import Transmission
 
 #: The loss models: the paper's preload friction alone, or with the parts' efficiency as a power loss.
@@ -243,43 +241,6 @@ def _responses(
     return out
 
 
-@dataclass(frozen=True)
-class TaskSamples:
-    """A task's samples as its responses are evaluated: the distinct rows (a dwell evaluated once), each
-    sample's index among them, the start and end poses held, and the task's digest; made once per
-    selection and read by each of its evaluations (their stretches' digests kept on ``state``)."""
-
-    task: TaskMotion
-    spread: np.ndarray
-    state: RowState
-    held_state: RowState
-
-    @classmethod
-    def of(cls, task: TaskMotion) -> TaskSamples:
-        """The samples of ``task`` (read, never written: the digests made of them are kept)."""
-        rows, spread = _distinct_samples(task)
-        ends = [0, -1]
-        return cls(
-            task,
-            spread,
-            RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows]),
-            RowState(task.q[ends], np.zeros((2, 6)), np.zeros((2, 6)), task.payload_kg[ends]),
-        )
-
-    @cached_property
-    def digest(self) -> bytes:
-        return task_digest(self.task)
-
-
-def task_digest(task: TaskMotion) -> bytes:
-    """What a task's responses read of it, hashed: its samples, times, name, repetition and required life."""
-    digest = hashlib.blake2b(digest_size=16)
-    for array in (task.t, task.q, task.qd, task.qdd, task.payload_kg):
-        digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
-    digest.update(repr((task.name, task.repeat, task.required_life_h)).encode())
-    return digest.digest()
-
-
 def _request_key(request: tuple[Transmission, float | None]) -> tuple:
     transmission, rotor = request
     return (*response_key(transmission), rotor)
@@ -386,11 +347,3 @@ def _figures(
     load = inertial / _LOAD_PROBE_RAD_S2
     force = result[f"Q{n}"] if axis < 3 else None
     return result, (result[f"M{n}"], through_torque_nm(result, lever, axis), load, force)
-
-
-def _distinct_samples(task: TaskMotion) -> tuple[np.ndarray, np.ndarray]:
-    """The samples that differ from their predecessor (a dwell repeats one), and each sample's index among them."""
-    inputs = np.column_stack([task.q, task.qd, task.qdd, task.payload_kg])
-    fresh = np.ones(inputs.shape[0], dtype=bool)
-    fresh[1:] = np.any(inputs[1:] != inputs[:-1], axis=1)
-    return np.flatnonzero(fresh), np.cumsum(fresh) - 1

@@ -4,7 +4,8 @@ A task is cut after every sample at rest (every joint speed zero): each stretch 
 is evaluated on its own exactly as within its task (a stretch's first sample follows a rest, so the
 friction's one-sided limit at a joint coming to rest never reaches back into another stretch). A
 stretch is found again by its samples' bytes, whatever its place and time in the task: an edit of
-one move evaluates that move's stretch, and the others come from the cache.
+one move evaluates that move's stretch, and the others come from the cache. A task's samples as
+they are evaluated and keyed (:class:`TaskSamples`) are made here too.
 """
 
 from __future__ import annotations
@@ -16,10 +17,14 @@ from collections import OrderedDict
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..runtime import Result
+
+if TYPE_CHECKING:
+    from ..motion.task_motion import TaskMotion
 
 #: What one request's figures on some rows are: named arrays (None where the axis has no such figure).
 Figures = dict[str, np.ndarray | None]
@@ -163,3 +168,48 @@ def _join(parts: list[Figures]) -> Figures:
 
 def _size(figures: Figures) -> int:
     return sum(x.nbytes for x in figures.values() if x is not None)
+
+
+@dataclass(frozen=True)
+class TaskSamples:
+    """A task's samples as its responses are evaluated: the distinct rows (a dwell evaluated once), each
+    sample's index among them, the start and end poses held, and the task's digest; made once per
+    selection and read by each of its evaluations (their stretches' digests kept on ``state``)."""
+
+    task: TaskMotion
+    spread: np.ndarray
+    state: RowState
+    held_state: RowState
+
+    @classmethod
+    def of(cls, task: TaskMotion) -> TaskSamples:
+        """The samples of ``task`` (read, never written: the digests made of them are kept)."""
+        rows, spread = distinct_samples(task)
+        ends = [0, -1]
+        return cls(
+            task,
+            spread,
+            RowState(task.q[rows], task.qd[rows], task.qdd[rows], task.payload_kg[rows]),
+            RowState(task.q[ends], np.zeros((2, 6)), np.zeros((2, 6)), task.payload_kg[ends]),
+        )
+
+    @cached_property
+    def digest(self) -> bytes:
+        return task_digest(self.task)
+
+
+def task_digest(task: TaskMotion) -> bytes:
+    """What a task's responses read of it, hashed: its samples, times, name, repetition and required life."""
+    digest = hashlib.blake2b(digest_size=16)
+    for array in (task.t, task.q, task.qd, task.qdd, task.payload_kg):
+        digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
+    digest.update(repr((task.name, task.repeat, task.required_life_h)).encode())
+    return digest.digest()
+
+
+def distinct_samples(task: TaskMotion) -> tuple[np.ndarray, np.ndarray]:
+    """The samples that differ from their predecessor (a dwell repeats one), and each sample's index among them."""
+    inputs = np.column_stack([task.q, task.qd, task.qdd, task.payload_kg])
+    fresh = np.ones(inputs.shape[0], dtype=bool)
+    fresh[1:] = np.any(inputs[1:] != inputs[:-1], axis=1)
+    return np.flatnonzero(fresh), np.cumsum(fresh) - 1
