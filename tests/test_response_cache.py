@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import json
+import threading
 
 import numpy as np
 import pytest
@@ -148,3 +149,30 @@ def test_the_deciding_pass_evaluates_the_edited_task_only_where_the_unedited_one
     everything = max(count for _, _, count in evaluated)  # a full pass evaluates every transmission at once
     edited_task = sum(count for task_index, count in lazy if task_index == 0)
     assert 0 < edited_task < everything / 2, evaluated
+
+
+def test_two_sizings_at_once_sharing_the_caches_answer_as_without_them(documents):
+    """The server computes two requests at once: both read and fill the same caches (the responses, what
+    they keep once read, the sampled tasks); each answer must be the one computed alone without any."""
+    cache, tasks = ResponseCache(), SampledTasks()
+    _summary(documents, cache, tasks)
+
+    def edited(factor: float, task: int) -> service.Documents:
+        data = copy.deepcopy(documents.task)
+        move = data["task"][task]["move"][0]
+        move["acceleration_m_s2"] = round(move["acceleration_m_s2"] * factor, 6)
+        return service.Documents(documents.model, data, documents.catalog, documents.sources)
+
+    edits = [edited(0.8 + 0.03 * k, k % 2) for k in range(4)]
+    answers: list[str | None] = [None] * len(edits)
+
+    def size(indices: range) -> None:
+        for k in indices:
+            answers[k] = _summary(edits[k], cache, tasks)
+
+    threads = [threading.Thread(target=size, args=(range(j, len(edits), 2),)) for j in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert answers == [_summary(edit) for edit in edits]
