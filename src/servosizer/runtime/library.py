@@ -13,6 +13,7 @@ import ctypes
 import json
 import os
 import shlex
+from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from importlib import util
@@ -136,6 +137,12 @@ class CompiledFunction:
         if n:
             self._run(arrays, out, n, threads, scalar)
         return out[0] if single else out
+
+    def rows_after(self, given: int, values: Mapping[str, np.ndarray], n: int | None) -> list[np.ndarray]:
+        """The input blocks after the first ``given`` (the parametric code's model blocks) from ``values``,
+        one row shared by ``n`` samples (None: the rows of one sample)."""
+        rows = [values[block] for block, _ in self.info.inputs[given:]]
+        return rows if n is None else [np.broadcast_to(row, (n, row.size)) for row in rows]
 
     def run_prepared(self, arrays: list[np.ndarray], out: np.ndarray) -> None:
         """Evaluate into ``out`` (N, m) on one core, the inputs already as :meth:`__call__` leaves them

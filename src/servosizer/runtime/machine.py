@@ -138,12 +138,10 @@ class Machine(ForwardDynamics, TorqueJacobians, PointJacobians):
     ) -> np.ndarray:
         """``function`` over the samples (into ``out`` when given); the parametric code's model blocks are
         added, one row for all."""
-        missing = function.info.inputs[len(inputs) :]
-        if missing:
+        if len(inputs) < len(function.info.inputs):
             single = all(np.ndim(x) == 1 for x in inputs)
-            n = 1 if single else np.shape(inputs[0])[0]
-            rows = [self.model_inputs[block] for block, _ in missing]
-            inputs = (*inputs, *(row if single else np.broadcast_to(row, (n, row.size)) for row in rows))
+            n = None if single else np.shape(inputs[0])[0]
+            inputs = (*inputs, *function.rows_after(len(inputs), self.model_inputs, n))
         return function(*inputs, threads=threads, out=out)
 
     def _evaluate(self, name: str, *inputs: np.ndarray, threads: int | None = None, guard: str | None = None) -> Result:

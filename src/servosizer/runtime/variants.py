@@ -63,10 +63,8 @@ def per_drive(
     shared_payload = options.payload_kg is None or np.ndim(options.payload_kg) == 0
     local = threading.local()
     rest_rows = np.flatnonzero(changed)  # the samples evaluated at the one-sided limit
-    # The parametric code's model blocks, one row for all (as Machine.run adds them).
-    model_rows = [
-        np.broadcast_to(machine.model_inputs[block], (n, len(elements))) for block, elements in function.info.inputs[5:]
-    ]
+    # after q, qd, qdd, the drive and the friction: the parametric code's model blocks, one row for all
+    model_rows = function.rows_after(5, machine.model_inputs, n)
     plans = _column_plans(names, wanted.values())
 
     def drive_block(drive: DriveParameters) -> np.ndarray:

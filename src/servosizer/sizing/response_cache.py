@@ -50,7 +50,7 @@ class RowState:
         return digest.digest()
 
     @cached_property
-    def stretches(self) -> list[tuple[int, int, bytes]]:
+    def stretch_digests(self) -> list[tuple[int, int, bytes]]:
         """Its stretches from rest to rest (:func:`stretches`), each with its samples' digest (made once)."""
         return [(a, b, self.take(slice(a, b)).digest()) for a, b in stretches(self.qd)]
 
@@ -85,8 +85,8 @@ class ResponseCache:
         """Each request's figures over every row of ``state`` (one context per request): the stretches
         held come from the cache, the others are evaluated in one call of ``evaluate`` on their rows for
         the requests that miss any (``evaluate(rows, requests)``: those requests' figures, in order)."""
-        bounds = [(a, b) for a, b, _ in state.stretches]
-        digests = [digest for _, _, digest in state.stretches]
+        bounds = [(a, b) for a, b, _ in state.stretch_digests]
+        digests = [digest for _, _, digest in state.stretch_digests]
         found = [[self._get((context, digest)) for digest in digests] for context in contexts]
         missing = [r for r, parts in enumerate(found) if any(part is None for part in parts)]
         if missing:
