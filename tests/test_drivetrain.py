@@ -13,6 +13,7 @@ from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions
 from servosizer.sizing.catalog import load_catalog, parse_catalog
+from servosizer.sizing.drivetrain import ScreenedChecks
 from servosizer.sizing.electrical_checks import amplifier_current_check, braking_check, regeneration_events_j
 from servosizer.sizing.envelope import RPM
 from servosizer.sizing.evaluator import Evaluator
@@ -252,6 +253,26 @@ def test_a_decision_is_the_candidate_when_it_passes_and_none_otherwise(machine, 
             # the same results in the same order (repr: floats exactly, and a not-checked NaN equal to itself)
             assert repr(decision.checks) == repr(candidate.checks), (motor.name, transmission.name)
     assert passing >= 6 and decided - passing > 1000  # both outcomes met many times
+
+
+def test_a_candidate_the_batched_checks_reject_is_the_one_checked_one_by_one(machine, tasks, catalog, sizing):
+    """A candidate that fails a batched check is screened from the batches of every motor at once, its
+    results read from them when asked: on every combination of every axis they must be those the
+    mechanical checks give one by one (stopping at the first failing group), and so must its failures."""
+    evaluator = Evaluator(machine, tasks, catalog, SizingOptions(), sizing.drive)
+    from_batches = 0
+    for axis in range(6):
+        for motor, transmission in evaluator.combinations(axis):
+            candidate = evaluator.candidate(motor, transmission)
+            if not isinstance(candidate.checks, ScreenedChecks):
+                continue
+            from_batches += 1
+            one_by_one, complete = evaluator.mechanical_checks(motor, transmission, screen=True)
+            assert candidate.screened and not complete and not candidate.passed
+            assert repr(candidate.checks) == repr(one_by_one), (motor.name, transmission.name)
+            failing = sorted({r.check for results in one_by_one.values() for r in results.values() if not r.passed})
+            assert candidate.failed_checks == failing
+    assert from_batches > 500
 
 
 def test_the_chosen_parts_are_the_drive_parameters(machine, sizing):

@@ -124,31 +124,37 @@ def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(
         task_motions(machine, task_file, total - 1, cache)
 
 
-def test_the_deciding_pass_evaluates_the_edited_task_only_where_the_unedited_one_does_not_decide(
-    documents, monkeypatch
-):
-    """The selection's first pass only decides: with the unedited task's responses at hand it reads them
-    first, and evaluates the edited task only for the transmissions where some candidate passes on the
-    unedited one; the answer is the same as without any cache."""
+def test_with_the_unedited_task_at_hand_the_edited_one_is_evaluated_only_where_it_decides(documents, monkeypatch):
+    """With the unedited task's responses at hand (the cache), every pass reads them first: the deciding
+    pass evaluates the edited task only for the transmissions where some candidate passes on the
+    unedited one, and the final pass only where some candidate passes the batched checks there (the
+    others are screened on the unedited task: a report's table reads their results from the batches).
+    The edited task is evaluated for fewer than half the transmissions a sizing without a cache
+    evaluates it for, and the answer is the same."""
     cache, tasks = ResponseCache(), SampledTasks()
     _summary(documents, cache, tasks)
     task = copy.deepcopy(documents.task)
     task["task"][0]["move"][0]["acceleration_m_s2"] = 3.5
     edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
-    plain = _summary(edited)
-    evaluated: list[tuple[bool, int, int]] = []
+    evaluated: list[tuple[int, int]] = []
     evaluate = Evaluator._evaluate
 
     def recording(self, keys, task_index):
-        evaluated.append((self.lazy, task_index, len(keys)))
+        evaluated.append((task_index, len(keys)))
         return evaluate(self, keys, task_index)
 
     monkeypatch.setattr(Evaluator, "_evaluate", recording)
-    assert _summary(edited, cache, tasks) == plain
-    lazy = [(task_index, count) for is_lazy, task_index, count in evaluated if is_lazy]
-    everything = max(count for _, _, count in evaluated)  # a full pass evaluates every transmission at once
-    edited_task = sum(count for task_index, count in lazy if task_index == 0)
-    assert 0 < edited_task < everything / 2, evaluated
+    plain, machine = service.size(edited)
+    without_cache = sum(count for task_index, count in evaluated if task_index == 0)
+    evaluated.clear()
+    cached, _ = service.size(edited, cache=cache, tasks_cache=tasks)
+    with_cache = sum(count for task_index, count in evaluated if task_index == 0)
+    assert 0 < with_cache < without_cache / 2, (with_cache, without_cache)
+    assert summary_dict(cached, machine, edited.sources) == summary_dict(plain, machine, edited.sources)
+    # every candidate tried, result for result (those screened on the unedited task evaluate the
+    # edited one when their results are first read)
+    tried = [(s.axis, c.drivetrain.names(), repr(c.checks)) for s in plain.selections for c in s.candidates]
+    assert [(s.axis, c.drivetrain.names(), repr(c.checks)) for s in cached.selections for c in s.candidates] == tried
 
 
 def test_two_sizings_at_once_sharing_the_caches_answer_as_without_them(documents):

@@ -165,7 +165,7 @@ def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
         {
             "motor": candidate.motor.name,
             "transmission": candidate.drivetrain.transmission.name,
-            "fails": sorted({result.check for _, result in candidate.failures}),
+            "fails": candidate.failed_checks,
             "screened": candidate.screened,
         }
         for candidate in selection.rejected_smaller

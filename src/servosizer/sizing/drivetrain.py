@@ -3,7 +3,9 @@ selection and the sizing as a whole; parts pinned by the user."""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from ..io.errors import InputError
 from ..runtime import DriveParameters, Friction
@@ -12,6 +14,7 @@ from .check_result import CheckResult
 from .completion import WithElectricalParts
 from .demand import TaskDynamics
 from .kinds import completing
+from .motor_batch import CheckBatch
 from .parts import Motor, Part
 from .response import Losses
 from .transmission import Transmission
@@ -67,12 +70,51 @@ class Drivetrain(WithElectricalParts):
         return (self.motor.name, self.transmission.name, *(part.name if part else None for part in padded))
 
 
+class ScreenedChecks(Mapping[str, Mapping[str, CheckResult]]):
+    """A screened candidate's checks (task name -> check -> result), read from batches when first asked.
+
+    ``batches(k)``: task ``k``'s batches by check name (the motor's result is row ``index``);
+    ``checks``: the names of the checks made; ``failed``: those that fail on some task, known
+    without the results.
+    """
+
+    def __init__(
+        self,
+        tasks: Sequence[str],
+        checks: Sequence[str],
+        batches: Callable[[int], Mapping[str, CheckBatch]],
+        index: int,
+        failed: frozenset[str],
+    ) -> None:
+        self._tasks, self._checks, self._batches, self._index, self.failed = tasks, checks, batches, index, failed
+
+    @cached_property
+    def _results(self) -> dict[str, dict[str, CheckResult]]:
+        out = {}
+        for k, task in enumerate(self._tasks):
+            batches = self._batches(k)
+            out[task] = {name: batches[name].result(self._index) for name in self._checks}
+        return out
+
+    def __getitem__(self, task: str) -> Mapping[str, CheckResult]:
+        return self._results[task]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._results)
+
+    def __len__(self) -> int:
+        return len(self._tasks)
+
+    def __repr__(self) -> str:
+        return repr(self._results)
+
+
 @dataclass(frozen=True, slots=True)
 class Candidate:
     """A drive train tried on an axis: its checks on every task."""
 
     drivetrain: Drivetrain
-    checks: dict[str, dict[str, CheckResult]]  # task name -> check -> result
+    checks: Mapping[str, Mapping[str, CheckResult]]  # task name -> check -> result
     screened: bool = False  # rejected at its first failing check: the later checks were not made
 
     @property
@@ -90,7 +132,16 @@ class Candidate:
         ]
 
     @property
+    def failed_checks(self) -> list[str]:
+        """The names of the checks that fail on some task, sorted (advisory ones left out)."""
+        if isinstance(self.checks, ScreenedChecks):
+            return sorted(self.checks.failed)
+        return sorted({result.check for _, result in self.failures})
+
+    @property
     def passed(self) -> bool:
+        if isinstance(self.checks, ScreenedChecks):
+            return not self.checks.failed
         return not self.failures
 
     @property

@@ -5,6 +5,7 @@ amplifier and resistor that pass."""
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
+from itertools import takewhile
 
 import numpy as np
 
@@ -19,6 +20,7 @@ from .parts import Motor, Part
 from .registry import Check, CheckContext
 from .response import AxisResponse, axis_responses, held_responses, response_key
 from .response_cache import ResponseCache, TaskSamples
+from .screening import BatchedScreen
 from .transmission import Transmission
 
 
@@ -51,6 +53,8 @@ class Evaluator:
         self._mechanical_groups = stage_groups("mechanical")
         mechanical = [check for group in self._mechanical_groups for check in group]
         self._batched = [check for check in mechanical if check.batch is not None]
+        self._leading = tuple(takewhile(lambda g: all(c.batch is not None for c in g), self._mechanical_groups))
+        self._screens: dict[tuple[int, str], tuple[Transmission, BatchedScreen]] = {}
         ranked = sorted(mechanical, key=_decision_rank)  # (before the completing parts, after them)
         self._deciding = (
             tuple(c for c in ranked if not _motor_own(c)),
@@ -296,14 +300,48 @@ class Evaluator:
         completing kind (amplifier, then braking resistor) in turn, its choices smallest first.
 
         A candidate that fails a motor or transmission check is screened: its checks stop at the
-        first failing one (:attr:`Candidate.screened`).
+        first failing one (:attr:`Candidate.screened`); one that the batched checks reject is read
+        from their batches (:mod:`.screening`).
         """
+        index = self._motors.index.get(motor.name)
+        if index is not None:
+            screen = self._screen(transmission, complete=False)
+            screened = screen.candidate(motor, transmission, index)
+            if screened is None and not screen.complete:
+                screened = self._screen(transmission, complete=True).candidate(motor, transmission, index)
+            if screened is not None:
+                return screened
         mechanical, complete, contexts = self._mechanical(motor, transmission, True, None)
         if not complete:
             return Candidate(Drivetrain(motor, transmission), mechanical, screened=True)
         demands = [context.demand for context in contexts or self.contexts(motor, transmission)]
         passed, last, _ = self._complete(motor, transmission, mechanical, demands, ())
         return passed or last
+
+    def _screen(self, transmission: Transmission, complete: bool) -> BatchedScreen:
+        """The leading batched checks of every catalog motor on ``transmission``: on the tasks whose
+        responses are at hand, or (``complete``) on every task (made once per transmission)."""
+        key = (transmission.axis, transmission.name)
+        kept = self._screens.get(key)
+        if kept is not None and _same(kept[0], transmission) and (kept[1].complete or not complete):
+            return kept[1]
+        checks = [check for group in self._leading for check in group]
+
+        def fetch(task: int) -> dict[str, CheckBatch]:
+            response = self.response_on(transmission, task)
+            return {check.name: self._batch(check, response) for check in checks}
+
+        ready = set(range(len(self.tasks))) if complete else set(self._at_hand(transmission))
+        at_hand = tuple(fetch(task) if task in ready else None for task in range(len(self.tasks)))
+        screen = BatchedScreen(self._leading, tuple(t.name for t in self.tasks), at_hand, fetch)
+        self._screens[key] = (transmission, screen)
+        return screen
+
+    def _at_hand(self, transmission: Transmission) -> list[int]:
+        """The tasks whose response with ``transmission`` needs no evaluation."""
+        order = self._task_order(transmission)
+        found = self._per_task[self._response_key(transmission)]
+        return [task for task in order if found[task] is not None]
 
     def _complete(
         self,

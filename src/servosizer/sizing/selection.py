@@ -200,7 +200,8 @@ def select_drivetrains(
         # settle, and keep every candidate tried. The runner-up (the next larger motor that passes)
         # is looked for once the choice has settled.
         decide = iteration == 0
-        evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=decide, samples=samples)
+        lazy = decide or cache is not None  # with a cache, the tasks it holds first (the others when needed)
+        evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=lazy, samples=samples)
         selections = [select_axis(evaluator, axis, runner_up=False, decide=decide) for axis in range(6)]
         choice = tuple(s.chosen.drivetrain.names() if s.chosen else None for s in selections)
         if on_iteration is not None:

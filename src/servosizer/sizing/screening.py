@@ -1,0 +1,86 @@
+"""Candidates rejected by the batched motor checks, read from the batches of every motor at once.
+
+Most of the candidates a selection tries fail the first batched check (a small motor's rotor
+against a large reflected inertia). The checks made in the cheapest groups are batched over the
+catalog's motors, so which group each motor fails first, and on which task, is known from the
+batches' utilisations: a candidate screened there is made without its results, which are read
+from the batches when first asked (a report's table of the candidates tried) and equal those the
+checks made one by one give. A task whose response is not at hand (the one an edit changed) is
+not needed when the tasks at hand already fail every check of the first group.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .drivetrain import Candidate, Drivetrain, ScreenedChecks
+from .motor_batch import CheckBatch
+from .parts import Motor
+from .registry import Check
+from .transmission import Transmission
+
+
+@dataclass(frozen=True)
+class BatchedScreen:
+    """For one transmission, the first group of the leading batched checks each motor fails.
+
+    ``groups``: the mechanical check groups in the order they are made, as far as every check of
+    a group is batched; ``tasks``: every task's name; ``at_hand``: per task, its batches by check
+    name (None: its response not evaluated yet); ``fetch(k)``: task ``k``'s batches, evaluated.
+    """
+
+    groups: tuple[tuple[Check, ...], ...]
+    tasks: tuple[str, ...]
+    at_hand: tuple[Mapping[str, CheckBatch] | None, ...]
+    fetch: Callable[[int], Mapping[str, CheckBatch]]
+
+    @property
+    def complete(self) -> bool:
+        """Every task's batches at hand."""
+        return all(batches is not None for batches in self.at_hand)
+
+    @cached_property
+    def _failing(self) -> list[np.ndarray]:
+        """Per group, which motors fail one of its checks on some task at hand."""
+        hand = [batches for batches in self.at_hand if batches is not None]
+        return [  # failing as CheckResult.passed reads it
+            np.logical_or.reduce([b[check.name].utilisation > 1.0 for check in group for b in hand])
+            for group in self.groups
+        ]
+
+    @cached_property
+    def _first_failing(self) -> np.ndarray:
+        """Per motor, the position of the first group it fails on a task at hand (len(groups): none)."""
+        first: np.ndarray | int = len(self.groups)
+        for position in reversed(range(len(self.groups))):
+            first = np.where(self._failing[position], position, first)
+        return np.asarray(first)
+
+    def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
+        """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
+        passes them, or a task not at hand could change how it fails).
+
+        Its checks are those made one by one up to the failing group (every task: the screen stops
+        after the first group that fails on any), read from the batches.
+        """
+        if not self.groups or not self.at_hand:
+            return None
+        position = int(self._first_failing[index])
+        if position >= len(self.groups):
+            return None
+        group = self.groups[position]
+        hand = [batches for batches in self.at_hand if batches is not None]
+        failed = frozenset(c.name for c in group if any(b[c.name].utilisation[index] > 1.0 for b in hand))
+        if not self.complete and (position > 0 or len(failed) < len(group)):
+            return None  # a task not at hand may fail an earlier group, or more of this one
+        made = tuple(check.name for g in self.groups[: position + 1] for check in g)
+        checks = ScreenedChecks(self.tasks, made, self._batches, index, failed)
+        return Candidate(Drivetrain(motor, transmission), checks, screened=True)
+
+    def _batches(self, task: int) -> Mapping[str, CheckBatch]:
+        batches = self.at_hand[task]
+        return self.fetch(task) if batches is None else batches
