@@ -59,8 +59,8 @@ const Figures = (() => {
     return { traces, reach };
   }
 
-  const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true };
-  const TORQUE_AXIS = { title: { text: "motor torque M [N·m]" }, zeroline: true };
+  const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true, ticklabeloverflow: "allow" };
+  const TORQUE_AXIS = { title: { text: "motor torque M [N·m]" }, zeroline: true, ticklabeloverflow: "allow" };
 
   // One axis's torque-speed diagram (the report's); the 3D view's instant is a circle drawn as a
   // layout shape by instant() (a shape moves without redrawing the traces).
