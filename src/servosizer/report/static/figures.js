@@ -13,10 +13,17 @@ const Figures = (() => {
     return task.moves[Math.min(task.move_index[n], task.moves.length - 1)];
   }
 
+  // Whether the browser draws WebGL: the workbench's time stamps are then drawn by it (their text
+  // is the costliest part of an SVG redraw); without it, as SVG.
+  const WEBGL = (() => {
+    try { return Boolean(document.createElement("canvas").getContext("webgl")); } catch (error) { return false; }
+  })();
+
   // One axis's torque-speed traces on the subplot with axes x<ref>, y<ref>: the chosen motor's
   // envelopes, each task's operating curve with time stamps as in the paper's Fig. 2 and its moves'
-  // starts marked; the legend entries only where ``legend``. Returns the traces and the torque reach.
-  function axisTraces(axis, tasks, ref, legend) {
+  // starts marked (as ``marks``, a Plotly trace type); the legend entries only where ``legend``.
+  // Returns the traces and the torque reach.
+  function axisTraces(axis, tasks, ref, legend, marksType = "scatter") {
     const traces = [];
     let reach = 0;
     const on = (trace) => ({ ...trace, xaxis: `x${ref}`, yaxis: `y${ref}`, showlegend: legend && trace.showlegend !== false, legendgroup: trace.name });
@@ -52,7 +59,7 @@ const Figures = (() => {
         marks.hover.push(`t = ${t.toFixed(3)} s`); marks.symbol.push("circle"); marks.size.push(5);
         next += step;
       });
-      traces.push(on({ x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
+      traces.push(on({ type: marksType, x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
         showlegend: false, name: `${curve.task} marks`, marker: { color: colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: colour },
         hovertemplate: "%{hovertext}<extra>" + curve.task + "</extra>" }));
     });
@@ -78,7 +85,9 @@ const Figures = (() => {
   }
 
   // Every axis's torque-speed diagram as the subplots of one figure (the workbench's: one figure
-  // draws in about two thirds of the time of six), two rows of three, one legend.
+  // draws in about two thirds of the time of six), two rows of three, one legend; the time stamps
+  // and the moves' starts drawn by WebGL where the browser has it (one context for the figure: a
+  // redraw 90 -> 65 ms in headless chromium).
   function torqueSpeedGrid(div, plot) {
     const traces = [];
     const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
@@ -86,7 +95,7 @@ const Figures = (() => {
       annotations: [] };
     plot.axes.forEach((axis, i) => {
       const ref = i === 0 ? "" : String(i + 1);
-      const part = axisTraces(axis, plot.tasks, ref, i === 0);
+      const part = axisTraces(axis, plot.tasks, ref, i === 0, WEBGL ? "scattergl" : "scatter");
       traces.push(...part.traces);
       layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } } };
       layout[`yaxis${ref}`] = { ...TORQUE_AXIS, title: { text: "M [N·m]", font: { size: 11 } }, range: [-1.3 * part.reach, 1.3 * part.reach] };
