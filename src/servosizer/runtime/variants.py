@@ -37,9 +37,10 @@ def per_drive(
 
     Each distinct drive runs on the shared samples (read in place, its drive row shared by every
     sample when the payload is one value), the drives spread over every core; identical drives
-    are evaluated once. ``qdd_per_drive`` gives each drive its own accelerations (a direction
-    probed per variant). ``columns`` names, per drive, the outputs to keep: each thread then
-    evaluates into one buffer it reuses and only those columns are copied out (a result of every
+    are evaluated once (with ``qdd_per_drive``, those given the same array). ``qdd_per_drive``
+    gives each drive its own accelerations (a direction probed per variant). ``columns`` names,
+    per drive, the outputs to keep: each thread then evaluates into one buffer it reuses and only
+    those columns are copied out (a result of every
     output per drive would touch fresh memory on every call).
     """
     q, qd, qdd = state
@@ -48,8 +49,9 @@ def per_drive(
     payload = options.payload_kg
     if payload is not None and np.ndim(payload) and n and np.all(payload == payload[0]):
         options = options.with_(payload_kg=float(payload[0]))  # one value: the drive row shared by every sample
-    # A variant is its drive and, with accelerations of its own, its position in the list.
-    keys = [(drive, None if qdd_per_drive is None else k) for k, drive in enumerate(drives)]
+    # A variant is its drive and, with accelerations of its own, the array they are in.
+    accelerations_of = {} if qdd_per_drive is None else {id(a): a for a in qdd_per_drive}
+    keys = [(drive, None if qdd_per_drive is None else id(qdd_per_drive[k])) for k, drive in enumerate(drives)]
     wanted: dict[tuple, set[str] | None] = {}
     for k, key in enumerate(keys):
         if columns is None:
@@ -77,7 +79,7 @@ def per_drive(
 
     def evaluate(key: tuple) -> Result:
         drive, index = key
-        accelerations = inputs[2] if index is None else np.asfortranarray(qdd_per_drive[index], dtype=float)  # type: ignore[index]
+        accelerations = inputs[2] if index is None else np.asfortranarray(accelerations_of[index], dtype=float)
         keep = wanted[key]
         if keep is None:
             array = machine.run(function, *inputs[:2], accelerations, drive_block(drive), friction_block, threads=1)
@@ -87,7 +89,8 @@ def per_drive(
         if out is None:
             out = local.out = np.empty((len(names), n)).T
         if accelerations.shape != (n, 6):
-            raise InputError(f"{function.info.name}: the accelerations of variant {index} must have shape ({n}, 6)")
+            variant = next(k for k, other in enumerate(keys) if other == key)
+            raise InputError(f"{function.info.name}: the accelerations of variant {variant} must have shape ({n}, 6)")
         # The shared inputs were checked once above: each variant runs without the call's checks.
         function.run_prepared([*inputs[:2], accelerations, drive_block(drive), friction_block, *model_rows], out)
         kept, where = plans[frozenset(keep)]

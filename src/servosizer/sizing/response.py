@@ -272,11 +272,6 @@ def _row_figures(
     load_columns = [
         (f"M{t.axis + 1}", f"Mt{t.axis + 1}") for t, rotor in requests for _ in range(1 if rotor is not None else 2)
     ]
-    evaluated = machine.dynamics_per_drive(
-        "inverse_dynamics", *samples, options, torque_drives + load_drives, columns=torque_columns + load_columns
-    )
-    results = iter(evaluated[: len(torque_drives)])
-    bases = iter(evaluated[len(torque_drives) :])
     # Each load drive once more with the accelerations along its axis's motor, _LOAD_PROBE_RAD_S2 of
     # motor acceleration: the torques less friction are affine in q̈, so the difference over the probe
     # is the load inertia (d torque / d motor acceleration) exactly, without a Jacobian.
@@ -286,7 +281,20 @@ def _row_figures(
             state.qdd + _LOAD_PROBE_RAD_S2 * transmission.apply(drive, 0.0).actuator_from_motor()[:, transmission.axis]
         )
         probes += [probe] * (1 if rotor is not None else 2)
-    probed = iter(machine.dynamics_per_drive("inverse_dynamics", *samples, options, load_drives, probes, load_columns))
+    # one call: the task's own accelerations (one array: a load drive equal to a torque drive runs once)
+    # for the torque and load drives, then the probed ones
+    unprobed = [state.qdd] * (len(torque_drives) + len(load_drives))
+    evaluated = machine.dynamics_per_drive(
+        "inverse_dynamics",
+        *samples,
+        options,
+        torque_drives + load_drives + load_drives,
+        unprobed + probes,
+        torque_columns + load_columns + load_columns,
+    )
+    results = iter(evaluated[: len(torque_drives)])
+    bases = evaluated[len(torque_drives) : len(unprobed)]
+    probed = iter(evaluated[len(unprobed) :])
     loads = ((base, next(probed)) for base in bases)
     out: list[dict[str, np.ndarray | None]] = []
     for transmission, rotor in requests:
