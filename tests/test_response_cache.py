@@ -16,7 +16,7 @@ from servosizer.motion.task_motion import task_motions
 from servosizer.report.summary import summary_dict
 from servosizer.runtime import DriveParameters
 from servosizer.sizing.demand import evaluate_task
-from servosizer.sizing.evaluator import Evaluator
+from servosizer.sizing.evaluated_responses import EvaluatedResponses
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.response import axis_responses
 from servosizer.sizing.response_cache import ResponseCache, stretches
@@ -130,26 +130,29 @@ def test_with_the_unedited_task_at_hand_the_edited_one_is_evaluated_only_where_i
     unedited one, and the final pass only where some candidate passes the batched checks there (the
     others are screened on the unedited task: a report's table reads their results from the batches).
     The edited task is evaluated for fewer than half the transmissions a sizing without a cache
-    evaluates it for, and the answer is the same."""
+    evaluates it for, those the axes wait for at once in one call, and the answer is the same."""
     cache, tasks = ResponseCache(), SampledTasks()
     _summary(documents, cache, tasks)
     task = copy.deepcopy(documents.task)
     task["task"][0]["move"][0]["acceleration_m_s2"] = 3.5
     edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
     evaluated: list[tuple[int, int]] = []
-    evaluate = Evaluator._evaluate
+    evaluate = EvaluatedResponses.evaluate
 
     def recording(self, keys, task_index):
         evaluated.append((task_index, len(keys)))
         return evaluate(self, keys, task_index)
 
-    monkeypatch.setattr(Evaluator, "_evaluate", recording)
+    monkeypatch.setattr(EvaluatedResponses, "evaluate", recording)
     plain, machine = service.size(edited)
     without_cache = sum(count for task_index, count in evaluated if task_index == 0)
     evaluated.clear()
     cached, _ = service.size(edited, cache=cache, tasks_cache=tasks)
     with_cache = sum(count for task_index, count in evaluated if task_index == 0)
     assert 0 < with_cache < without_cache / 2, (with_cache, without_cache)
+    # the axes waiting for the edited task are evaluated together: fewer calls than responses
+    calls = sum(1 for task_index, count in evaluated if task_index == 0 and count)
+    assert calls <= with_cache / 2, evaluated
     assert summary_dict(cached, machine, edited.sources) == summary_dict(plain, machine, edited.sources)
     # every candidate tried, result for result (those screened on the unedited task evaluate the
     # edited one when their results are first read)

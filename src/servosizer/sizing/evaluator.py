@@ -14,11 +14,12 @@ from ..runtime import DriveParameters, Machine
 from .catalog import Catalog
 from .check_result import AxisDemand, CheckResult
 from .drivetrain import Candidate, Drivetrain, Pin, SizingOptions
+from .evaluated_responses import EvaluatedResponses
 from .kinds import CHECKS, completing, report_order, stage_groups, transmission_options
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext
-from .response import AxisResponse, axis_responses, held_responses, response_key
+from .response import AxisResponse, response_key
 from .response_cache import ResponseCache, TaskSamples
 from .screening import BatchedScreen
 from .transmission import Transmission
@@ -43,10 +44,9 @@ class Evaluator:
         self.pinned = pinned or {}
         self.cache = cache
         self.lazy = lazy
-        self._wanted: dict[tuple, tuple[Transmission, float | None]] = {}  # every response key: its request
-        self._per_task: dict[tuple, list[AxisResponse | None]] = {}  # by response key, per task (None: not yet)
-        # per task, made when first evaluated (``samples``: shared by the passes of one selection)
-        self._samples: dict[int, TaskSamples] = {} if samples is None else samples
+        self._evaluated = EvaluatedResponses(
+            machine, tasks, drive, options.friction, self._requests, cache, lazy, {} if samples is None else samples
+        )
         # each transmission's own responses per task (None: not yet), with the transmission they are for
         self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))
@@ -68,30 +68,20 @@ class Evaluator:
         return [self.response_on(transmission, k) for k in range(len(self.tasks))]
 
     def response_on(self, transmission: Transmission, task: int) -> AxisResponse:
-        """Task ``task``'s response with ``transmission``.
-
-        The first call computes them: those of every transmission the axes may take, in one batch
-        per task; or, ``lazy`` (a pass that only decides), those of the tasks the cache holds (left
-        unedited since the sizing before; with a cache that holds none, all of them), and the others
-        when first asked: the first task an axis reads for every transmission of the axis at once
-        (each of its candidates reads it), another task for one transmission (a candidate that
-        passes on the first).
-        """
+        """Task ``task``'s response with ``transmission`` (evaluated as :mod:`.evaluated_responses` says)."""
         key = (transmission.axis, transmission.name)
         entry = self._by_transmission.get(key)
         if entry is None or not _same(entry[0], transmission):
             entry = self._by_transmission[key] = (transmission, [None] * len(self.tasks))
         mine = entry[1]
         if mine[task] is None:
-            base = self._base(self._response_key(transmission), task)
+            base = self._evaluated.get(self._response_key(transmission), task)
             mine[task] = base if _same(base.transmission, transmission) else base.sharing(transmission)
         return mine[task]  # type: ignore[return-value]
 
     def _task_order(self, transmission: Transmission) -> list[int]:
         """The tasks, those whose response with ``transmission`` is at hand first."""
-        if not self._wanted:
-            self._start()
-        found = self._per_task[self._response_key(transmission)]
+        found = self._evaluated.found(self._response_key(transmission))
         return sorted(range(len(self.tasks)), key=lambda k: found[k] is None)
 
     def _response_key(self, transmission: Transmission) -> tuple:
@@ -99,57 +89,33 @@ class Evaluator:
         rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
         return (*response_key(transmission), rotor)
 
-    def _base(self, key: tuple, task: int) -> AxisResponse:
-        if not self._wanted:
-            self._start()
-        found = self._per_task[key]
-        if found[task] is None:
-            axis = key[0]
-            mine = [k for k in self._wanted if k[0] == axis]
-            read = any(r is not None for k in mine for r in self._per_task[k])
-            self._evaluate([k for k in mine if self._per_task[k][task] is None] if not read else [key], task)
-        return found[task]  # type: ignore[return-value]
-
-    def _start(self) -> None:
+    def _requests(self) -> dict[tuple, tuple[Transmission, float | None]]:
+        """Every response key the axes may read, with its request (the first transmission that has it)."""
+        wanted: dict[tuple, tuple[Transmission, float | None]] = {}
         for axis in range(6):
             for transmission in self.transmissions(axis):
                 key = self._response_key(transmission)
-                self._wanted.setdefault(key, (transmission, key[-1]))
-        self._per_task = {key: [None] * len(self.tasks) for key in self._wanted}
-        held: list[list[AxisResponse | None]] = []
-        if self.lazy and self.cache is not None:
-            requests = list(self._wanted.values())
-            held = [
-                held_responses(
-                    self.machine, motion, self.drive, requests, self.options.friction, self.cache, self._of(k).digest
-                )
-                for k, motion in enumerate(self.tasks)
-            ]
-        if not self.lazy or (self.cache is not None and not any(r is not None for rs in held for r in rs)):
-            # Everything at once: a pass that keeps its candidates, or the first sizing a cache sees
-            # (which it then holds whole for the next: a repeated request evaluates nothing).
-            for task in range(len(self.tasks)):
-                self._evaluate(list(self._wanted), task)
-            return
-        for task, responses in enumerate(held):
-            for key, response in zip(self._wanted, responses, strict=True):
-                self._per_task[key][task] = response
-            if any(response is not None for response in responses):  # a task left unedited: all of it
-                self._evaluate([key for key in self._wanted if self._per_task[key][task] is None], task)
+                wanted.setdefault(key, (transmission, key[-1]))
+        return wanted
 
-    def _evaluate(self, keys: list[tuple], task: int) -> None:
-        """The responses of ``keys`` on task ``task`` (those the cache holds whole taken from it)."""
-        requests = [self._wanted[key] for key in keys]
-        made = axis_responses(
-            self.machine, self.tasks[task], self.drive, requests, self.options.friction, self.cache, self._of(task)
-        )
-        for key, response in zip(keys, made, strict=True):
-            self._per_task[key][task] = response
+    def missing(self, motor: Motor, transmission: Transmission, decide: bool) -> list[int]:
+        """The tasks whose responses with ``transmission`` the candidate (``decide``: its decision) would
+        evaluate: none where the responses at hand already reject it by the batched checks."""
+        found = self._evaluated.found(self._response_key(transmission))
+        absent = [task for task in range(len(self.tasks)) if found[task] is None]
+        index = self._motors.index.get(motor.name)
+        if not absent or index is None:
+            return absent
+        if decide:
+            hand = [task for task in range(len(self.tasks)) if found[task] is not None]
+            rejected = any(not self._batched_passing(self.response_on(transmission, k))[index] for k in hand)
+        else:
+            rejected = self._screen(transmission, complete=False).candidate(motor, transmission, index) is not None
+        return [] if rejected else absent
 
-    def _of(self, task: int) -> TaskSamples:
-        if task not in self._samples:
-            self._samples[task] = TaskSamples.of(self.tasks[task])
-        return self._samples[task]
+    def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:
+        """Evaluate the responses of ``needs`` (transmission, task), those of every axis in one call per task."""
+        self._evaluated.prefetch([(self._response_key(transmission), task) for transmission, task in needs])
 
     def contexts(
         self,
@@ -339,9 +305,8 @@ class Evaluator:
 
     def _at_hand(self, transmission: Transmission) -> list[int]:
         """The tasks whose response with ``transmission`` needs no evaluation."""
-        order = self._task_order(transmission)
-        found = self._per_task[self._response_key(transmission)]
-        return [task for task in order if found[task] is not None]
+        found = self._evaluated.found(self._response_key(transmission))
+        return [task for task in range(len(self.tasks)) if found[task] is not None]
 
     def _complete(
         self,

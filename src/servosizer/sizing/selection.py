@@ -11,7 +11,7 @@ no longer changes.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator, Iterator
 from dataclasses import replace
 
 import numpy as np
@@ -37,7 +37,7 @@ from .evaluator import Evaluator
 from .kinds import completing, transmission_options
 from .parts import Motor
 from .response_cache import ResponseCache
-from .transmission import model_transmission
+from .transmission import Transmission, model_transmission
 
 __all__ = [
     "LOSS_MODELS",
@@ -49,11 +49,19 @@ __all__ = [
     "SizingError",
     "SizingOptions",
     "apply_drivetrains",
+    "axis_steps",
+    "every_axis",
     "exhaustive_selection",
+    "runner_up_steps",
     "select_axis",
     "select_drivetrains",
     "study_motors",
 ]
+
+
+#: What a selection's steps yield: the (transmission, task) responses the next candidate reads that
+#: are not evaluated yet; the caller evaluates them (with those of other axes, in one call) and resumes.
+Steps = Generator[list[tuple[Transmission, int]], None, AxisSelection]
 
 
 def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True, decide: bool = False) -> AxisSelection:
@@ -62,6 +70,17 @@ def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True, decide:
     ``decide``: only the choice is wanted (a pass whose drive is not yet settled); the candidates
     that fail are then decided without their results and not kept.
     """
+    selection = _alone(evaluator, axis_steps(evaluator, axis, decide))
+    return _alone(evaluator, runner_up_steps(evaluator, selection)) if runner_up else selection
+
+
+def with_runner_up(evaluator: Evaluator, selection: AxisSelection) -> AxisSelection:
+    """``selection`` with the next passing candidate that has a larger motor than the chosen one."""
+    return _alone(evaluator, runner_up_steps(evaluator, selection))
+
+
+def axis_steps(evaluator: Evaluator, axis: int, decide: bool) -> Steps:
+    """:func:`select_axis` without the runner-up, as steps (see :data:`Steps`)."""
     tried: list[Candidate] = []
     chosen: Candidate | None = None
     count = 0
@@ -69,6 +88,9 @@ def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True, decide:
         count += 1
         if chosen is not None:
             continue
+        needs = evaluator.missing(motor, transmission, decide)
+        if needs:
+            yield [(transmission, task) for task in needs]
         if decide:
             chosen = evaluator.decision(motor, transmission)
             tried += [chosen] if chosen is not None else []
@@ -77,12 +99,11 @@ def select_axis(evaluator: Evaluator, axis: int, runner_up: bool = True, decide:
         tried.append(candidate)
         if candidate.passed:
             chosen = candidate
-    selection = AxisSelection(MOTOR_NAMES[axis], tuple(tried), count, chosen, None)
-    return with_runner_up(evaluator, selection) if runner_up else selection
+    return AxisSelection(MOTOR_NAMES[axis], tuple(tried), count, chosen, None)
 
 
-def with_runner_up(evaluator: Evaluator, selection: AxisSelection) -> AxisSelection:
-    """``selection`` with the next passing candidate that has a larger motor than the chosen one."""
+def runner_up_steps(evaluator: Evaluator, selection: AxisSelection) -> Steps:
+    """:func:`with_runner_up` as steps (see :data:`Steps`)."""
     chosen = selection.chosen
     if chosen is None:
         return selection
@@ -94,10 +115,34 @@ def with_runner_up(evaluator: Evaluator, selection: AxisSelection) -> AxisSelect
             continue
         if not seen:
             continue
+        needs = evaluator.missing(motor, transmission, decide=True)
+        if needs:
+            yield [(transmission, task) for task in needs]
         candidate = evaluator.decision(motor, transmission)  # the failing ones are not kept
         if candidate is not None:
             return replace(selection, candidates=(*selection.candidates, candidate), runner_up=candidate)
     return selection
+
+
+def every_axis(evaluator: Evaluator, steps: list[Steps]) -> list[AxisSelection]:
+    """Each axis's steps run side by side: the responses they wait for evaluated together (one call per
+    task for all the axes that wait), each axis resumed in turn; the selections in axis order."""
+    done: dict[int, AxisSelection] = {}
+    waiting = {axis: None for axis in range(len(steps))}
+    while waiting:
+        needs: list[tuple[Transmission, int]] = []
+        for axis in list(waiting):
+            try:
+                needs += steps[axis].send(waiting[axis])
+            except StopIteration as stop:
+                done[axis] = stop.value
+                del waiting[axis]
+        evaluator.prefetch(needs)
+    return [done[axis] for axis in range(len(steps))]
+
+
+def _alone(evaluator: Evaluator, steps: Steps) -> AxisSelection:
+    return every_axis(evaluator, [steps])[0]
 
 
 def exhaustive_selection(
@@ -202,7 +247,7 @@ def select_drivetrains(
         decide = iteration == 0
         lazy = decide or cache is not None  # with a cache, the tasks it holds first (the others when needed)
         evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=lazy, samples=samples)
-        selections = [select_axis(evaluator, axis, runner_up=False, decide=decide) for axis in range(6)]
+        selections = every_axis(evaluator, [axis_steps(evaluator, axis, decide) for axis in range(6)])
         choice = tuple(s.chosen.drivetrain.names() if s.chosen else None for s in selections)
         if on_iteration is not None:
             on_iteration(iteration, choice)
@@ -213,8 +258,12 @@ def select_drivetrains(
                 following = s.chosen.drivetrain.transmission.apply(following, s.chosen.motor.rotor_inertia_kg_m2)
         if following == drive:  # the choice was made with its own parts: settled
             if decide:  # its candidates tried, kept this time (the responses are the evaluator's already)
-                selections = [select_axis(evaluator, axis, runner_up=False) for axis in range(6)]
-            return _sizing(evaluator, [with_runner_up(evaluator, s) for s in selections], history)
+                selections = every_axis(evaluator, [axis_steps(evaluator, axis, False) for axis in range(6)])
+            selections = every_axis(evaluator, [runner_up_steps(evaluator, s) for s in selections])
+            evaluator.prefetch(
+                [(s.chosen.drivetrain.transmission, task) for s in selections if s.chosen for task in range(len(tasks))]
+            )
+            return _sizing(evaluator, selections, history)
         if following in drives:
             raise SizingError(
                 f"the selection does not settle: it returns to {_describe(choice)} after {_describe(history[-2])}"
