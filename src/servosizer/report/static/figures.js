@@ -18,6 +18,7 @@ const Figures = (() => {
   const WEBGL = (() => {
     try { return Boolean(document.createElement("canvas").getContext("webgl")); } catch (error) { return false; }
   })();
+  const MARKS = WEBGL ? "scattergl" : "scatter"; // the trace type of the time stamps of a figure redrawn on edits
 
   // One axis's torque-speed traces on the subplot with axes x<ref>, y<ref>: the chosen motor's
   // envelopes, each task's operating curve with time stamps as in the paper's Fig. 2 and its moves'
@@ -95,7 +96,7 @@ const Figures = (() => {
       annotations: [] };
     plot.axes.forEach((axis, i) => {
       const ref = i === 0 ? "" : String(i + 1);
-      const part = axisTraces(axis, plot.tasks, ref, i === 0, WEBGL ? "scattergl" : "scatter");
+      const part = axisTraces(axis, plot.tasks, ref, i === 0, MARKS);
       traces.push(...part.traces);
       layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } } };
       layout[`yaxis${ref}`] = { ...TORQUE_AXIS, title: { text: "M [N·m]", font: { size: 11 } }, range: [-1.3 * part.reach, 1.3 * part.reach] };
@@ -200,5 +201,5 @@ const Figures = (() => {
     return Plotly.react(div, traces, layout, CONFIG);
   }
 
-  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS };
+  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS, MARKS };
 })();

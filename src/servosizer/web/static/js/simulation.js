@@ -119,13 +119,14 @@ function drawError(plot) {
   });
   const layout = { height: 300, margin: { l: 70, r: 10, t: 35, b: 45 }, shapes, uirevision: "simulation-error",
     title: { text: "TCP tracking error (shaded: some drive at its torque limit)", font: { size: 12 } },
-    xaxis: { title: { text: "time t [s]" } }, yaxis: { title: { text: "TCP error [mm]" }, rangemode: "tozero" },
+    xaxis: { title: { text: "time t [s]" }, ticklabeloverflow: "allow" }, yaxis: { title: { text: "TCP error [mm]" }, rangemode: "tozero", ticklabeloverflow: "allow" },
     legend: { orientation: "h", y: -0.25 } };
   Plotly.react("simulation-error", traces, layout, CONFIG);
 }
 
 // Per axis, the torque the drive applies (simulated, with time stamps as in the paper's Fig. 2) over
-// the sizing's inverse-dynamics torque and the motor's peak envelope, for the task chosen in the view.
+// the sizing's inverse-dynamics torque and the motor's peak envelope, for the task chosen in the view (the
+// time stamps drawn by WebGL where the browser has it, as the torque-speed grid's).
 function drawTorques(plot) {
   const select = document.getElementById("sim-task");
   const previous = select.value;
@@ -160,10 +161,10 @@ function drawTorques(plot) {
       marks.x.push(speed[n]); marks.y.push(torque[n]); marks.text.push(t.toFixed(2));
       next += step;
     });
-    traces.push(on({ ...marks, mode: "markers+text", textposition: "top right", name: "time marks", showlegend: false, marker: { color: COLOURS[0], size: 4 }, textfont: { size: 9, color: COLOURS[0] }, hoverinfo: "skip" }));
+    traces.push(on({ ...marks, type: Figures.MARKS, mode: "markers+text", textposition: "top right", name: "time marks", showlegend: false, marker: { color: COLOURS[0], size: 4 }, textfont: { size: 9, color: COLOURS[0] }, hoverinfo: "skip" }));
     const reach = Math.max(...torque.map(Math.abs), 1e-6) * 1.3;
-    layout[`xaxis${ref}`] = { title: { text: "ω [rad/s]", font: { size: 11 } }, zeroline: true };
-    layout[`yaxis${ref}`] = { title: { text: "M [N·m]", font: { size: 11 } }, zeroline: true, range: [-reach, reach] };
+    layout[`xaxis${ref}`] = { title: { text: "ω [rad/s]", font: { size: 11 } }, zeroline: true, ticklabeloverflow: "allow" };
+    layout[`yaxis${ref}`] = { title: { text: "M [N·m]", font: { size: 11 } }, zeroline: true, range: [-reach, reach], ticklabeloverflow: "allow" };
     const motor = axis ? axis.motor || "" : "";
     layout.annotations.push({ text: `<b>M${a + 1}</b>: ${motor}`, xref: `x${ref} domain`, yref: `y${ref} domain`, x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
   });
