@@ -185,3 +185,20 @@ def test_two_sizings_at_once_sharing_the_caches_answer_as_without_them(documents
     for thread in threads:
         thread.join()
     assert answers == [_summary(edit) for edit in edits]
+
+
+def test_an_edited_catalog_entry_is_checked_again_on_a_task_left_unedited(documents):
+    """A check's result is kept with the response it was made on (a task left unedited brings them to the
+    next sizing), found by the parts' figures: a catalog entry edited between two sizings must be checked
+    again, and the answer be the one computed without any cache."""
+    cache, tasks = ResponseCache(), SampledTasks()
+    before = json.loads(_summary(documents, cache, tasks))
+    chosen = before["axes"]["M1"]["motor"]
+    catalog = copy.deepcopy(documents.catalog)
+    motor = next(m for m in catalog["motor"] if m["name"] == chosen)
+    motor["peak_torque_nm"] *= 0.3  # its torque checks read other figures
+    motor["rated_torque_nm"] *= 0.3
+    edited = service.Documents(documents.model, documents.task, catalog, documents.sources)
+    after = _summary(edited, cache, tasks)
+    assert after == _summary(edited)
+    assert json.loads(after)["axes"]["M1"]["checks"] != before["axes"]["M1"]["checks"]  # the edit is seen

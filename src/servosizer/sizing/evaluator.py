@@ -168,7 +168,7 @@ class Evaluator:
                         continue
                     if contexts is None:
                         contexts = self.contexts(motor, transmission)
-                    results[check.name] = check.run(contexts[k])
+                    results[check.name] = _run(check, contexts[k])
             if screen and any(not results[c.name].passed for results in out.values() for c in group):
                 return out, False, contexts
         return out, True, contexts
@@ -240,7 +240,7 @@ class Evaluator:
                 if check.batch is not None and index is not None:
                     result = self._batch(check, response).result(index)
                 else:
-                    result = check.run(context)
+                    result = _run(check, context)
                 if not result.passed and not check.advisory:
                     return None
                 out[response.task.name][check.name] = result
@@ -257,7 +257,7 @@ class Evaluator:
         regeneration) on every task (``demands``: the motor's, when the mechanical checks built them)."""
         checks = [check for group in stage_groups("electrical") for check in group]
         return {
-            context.task.name: {check.name: check.run(context) for check in checks}
+            context.task.name: {check.name: _run(check, context) for check in checks}
             for context in self.contexts(motor, transmission, parts, demands)
         }
 
@@ -357,6 +357,25 @@ class Evaluator:
             if pin.motor is None or motor.name == pin.motor:
                 for transmission in transmissions:
                     yield motor, transmission
+
+
+def _run(check: Check, context: CheckContext) -> CheckResult:
+    """``check`` on ``context``, made once per response, motor, completing parts and options: kept with
+    the response (a task left unedited brings its candidates' results to the next sizing)."""
+    kept = context.response.__dict__.setdefault("_results", {})
+    parts = tuple((family, None if part is None else part.digest) for family, part in sorted(context.parts.items()))
+    key = (
+        check.name,
+        context.motor.digest,
+        parts,
+        context.inertia_ratio_max,
+        context.losses,
+        context.catalog_has_amplifiers,
+    )
+    result = kept.get(key)
+    if result is None:
+        result = kept[key] = check.run(context)
+    return result
 
 
 def _motor_own(check: Check) -> bool:

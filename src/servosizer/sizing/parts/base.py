@@ -8,6 +8,8 @@ in kg·m², as the entries give them.
 
 from __future__ import annotations
 
+import hashlib
+from functools import cached_property
 from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 from pydantic import Field
@@ -53,6 +55,11 @@ class Part(StrictModel):
     @property
     def citation(self) -> str:
         return self.source if isinstance(self.source, str) else self.source.cite()
+
+    @cached_property
+    def digest(self) -> bytes:
+        """Every figure of the entry, hashed: a check's result kept for it is found by it (made once)."""
+        return hashlib.blake2b(f"{type(self).__name__}:{self.model_dump_json()}".encode(), digest_size=16).digest()
 
     @property
     def representative(self) -> bool:
