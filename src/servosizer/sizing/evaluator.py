@@ -360,18 +360,10 @@ class Evaluator:
 
 
 def _run(check: Check, context: CheckContext) -> CheckResult:
-    """``check`` on ``context``, made once per response, motor, completing parts and options: kept with
-    the response (a task left unedited brings its candidates' results to the next sizing)."""
+    """``check`` on ``context``, made once per response and :attr:`CheckContext.result_key`: kept with the
+    response (a task left unedited brings its candidates' results to the next sizing)."""
     kept = context.response.__dict__.setdefault("_results", {})
-    parts = tuple((family, None if part is None else part.digest) for family, part in sorted(context.parts.items()))
-    key = (
-        check.name,
-        context.motor.digest,
-        parts,
-        context.inertia_ratio_max,
-        context.losses,
-        context.catalog_has_amplifiers,
-    )
+    key = (check.name, context.result_key)
     result = kept.get(key)
     if result is None:
         result = kept[key] = check.run(context)

@@ -66,6 +66,13 @@ class CheckContext(WithElectricalParts):
         return self.transmission.axis
 
     @cached_property
+    def result_key(self) -> tuple:
+        """What a check's result on this context depends on besides the response and the check: the
+        motor's and the completing parts' figures and the options (a result kept is found by it)."""
+        parts = tuple((family, None if part is None else part.digest) for family, part in sorted(self.parts.items()))
+        return (self.motor.digest, parts, self.inertia_ratio_max, self.losses, self.catalog_has_amplifiers)
+
+    @cached_property
     def figures(self) -> dict[str, Any]:
         """Figures several checks of one part share, computed once per context (see the parts' checks)."""
         return {}

@@ -38,27 +38,36 @@ class BatchedScreen:
     at_hand: tuple[Mapping[str, CheckBatch] | None, ...]
     fetch: Callable[[int], Mapping[str, CheckBatch]]
 
-    @property
+    @cached_property
     def complete(self) -> bool:
         """Every task's batches at hand."""
         return all(batches is not None for batches in self.at_hand)
 
     @cached_property
-    def _failing(self) -> list[np.ndarray]:
-        """Per group, which motors fail one of its checks on some task at hand."""
+    def _failing(self) -> dict[str, np.ndarray]:
+        """Per check, which motors fail it on some task at hand (as CheckResult.passed reads it)."""
         hand = [batches for batches in self.at_hand if batches is not None]
-        return [  # failing as CheckResult.passed reads it
-            np.logical_or.reduce([b[check.name].utilisation > 1.0 for check in group for b in hand])
+        return {
+            check.name: np.logical_or.reduce([b[check.name].utilisation > 1.0 for b in hand])
             for group in self.groups
-        ]
+            for check in group
+        }
 
     @cached_property
-    def _first_failing(self) -> np.ndarray:
-        """Per motor, the position of the first group it fails on a task at hand (len(groups): none)."""
-        first: np.ndarray | int = len(self.groups)
-        for position in reversed(range(len(self.groups))):
-            first = np.where(self._failing[position], position, first)
-        return np.asarray(first)
+    def _verdicts(self) -> list[tuple[int, frozenset[str]]]:
+        """Per motor: the position of the first group it fails on a task at hand (len(groups): none), and
+        the checks of that group it fails."""
+        failing = {name: fails.tolist() for name, fails in self._failing.items()}
+        out = []
+        for index in range(len(next(iter(failing.values())))):
+            verdict: tuple[int, frozenset[str]] = (len(self.groups), frozenset())
+            for position, group in enumerate(self.groups):
+                failed = frozenset(check.name for check in group if failing[check.name][index])
+                if failed:
+                    verdict = (position, failed)
+                    break
+            out.append(verdict)
+        return out
 
     def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
         """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
@@ -69,13 +78,10 @@ class BatchedScreen:
         """
         if not self.groups or not self.at_hand:
             return None
-        position = int(self._first_failing[index])
+        position, failed = self._verdicts[index]
         if position >= len(self.groups):
             return None
-        group = self.groups[position]
-        hand = [batches for batches in self.at_hand if batches is not None]
-        failed = frozenset(c.name for c in group if any(b[c.name].utilisation[index] > 1.0 for b in hand))
-        if not self.complete and (position > 0 or len(failed) < len(group)):
+        if not self.complete and (position > 0 or len(failed) < len(self.groups[position])):
             return None  # a task not at hand may fail an earlier group, or more of this one
         made = tuple(check.name for g in self.groups[: position + 1] for check in g)
         checks = ScreenedChecks(self.tasks, made, self._batches, index, failed)
