@@ -61,7 +61,7 @@ def per_drive(
     names = function.info.outputs
     inputs = [np.asfortranarray(x) for x in (q, qd, qdd)]  # read in place by the kernels
     friction_block = np.asfortranarray(options.friction_block(n))
-    options.drive_block(machine.model, n)  # the payload checked once
+    options.with_(drive=drives[0] if drives else None).drive_block(machine.model, n)  # the payload checked once
     shared_payload = options.payload_kg is None or np.ndim(options.payload_kg) == 0
     local = threading.local()
     rest_rows = np.flatnonzero(changed)  # the samples evaluated at the one-sided limit
@@ -125,10 +125,22 @@ def _shared(evaluate: Callable[[tuple], Result], variants: list[tuple], n: int) 
     if threads <= 1 or n * len(variants) < _SHARED_MIN_EVALUATIONS:
         return {key: evaluate(key) for key in variants}
     shares = [variants[k::threads] for k in range(threads)]
-    with ThreadPoolExecutor(threads) as pool:
-        done = pool.map(lambda share: [evaluate(key) for key in share], shares)
-        return {
-            key: result
-            for share, made in zip(shares, done, strict=True)
-            for key, result in zip(share, made, strict=True)
-        }
+    done = _pool(threads).map(lambda share: [evaluate(key) for key in share], shares)
+    return {
+        key: result for share, made in zip(shares, done, strict=True) for key, result in zip(share, made, strict=True)
+    }
+
+
+_pools = threading.local()
+
+
+def _pool(threads: int) -> ThreadPoolExecutor:
+    """The calling thread's pool of ``threads`` workers, kept for its next calls (starting and joining
+    threads on every call cost about a tenth of an edit's evaluations); two server requests computed
+    at once each have their own."""
+    kept = getattr(_pools, "pool", None)
+    if kept is None or kept[0] != threads:
+        if kept is not None:
+            kept[1].shutdown(wait=False)
+        kept = _pools.pool = (threads, ThreadPoolExecutor(threads, thread_name_prefix="servosizer-variants"))
+    return kept[1]
