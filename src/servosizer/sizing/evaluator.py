@@ -55,6 +55,7 @@ class Evaluator:
         self._batched = [check for check in mechanical if check.batch is not None]
         self._leading = tuple(takewhile(lambda g: all(c.batch is not None for c in g), self._mechanical_groups))
         self._screens: dict[tuple[int, str], tuple[Transmission, BatchedScreen]] = {}
+        self._keys: dict[tuple[int, str], tuple[Transmission, tuple]] = {}
         ranked = sorted(mechanical, key=_decision_rank)  # (before the completing parts, after them)
         self._deciding = (
             tuple(c for c in ranked if not _motor_own(c)),
@@ -85,9 +86,15 @@ class Evaluator:
         return sorted(range(len(self.tasks)), key=lambda k: found[k] is None)
 
     def _response_key(self, transmission: Transmission) -> tuple:
+        """What ``transmission``'s responses are found by (made once per transmission)."""
+        kept = self._keys.get((transmission.axis, transmission.name))
+        if kept is not None and _same(kept[0], transmission):
+            return kept[1]
         pin = self.pinned.get(transmission.axis, Pin())
         rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
-        return (*response_key(transmission), rotor)
+        key = (*response_key(transmission), rotor)
+        self._keys[(transmission.axis, transmission.name)] = (transmission, key)
+        return key
 
     def _requests(self) -> dict[tuple, tuple[Transmission, float | None]]:
         """Every response key the axes may read, with its request (the first transmission that has it)."""
@@ -110,7 +117,7 @@ class Evaluator:
             hand = [task for task in range(len(self.tasks)) if found[task] is not None]
             rejected = any(not self._batched_passing(self.response_on(transmission, k))[index] for k in hand)
         else:
-            rejected = self._screen(transmission, complete=False).candidate(motor, transmission, index) is not None
+            rejected = self._screen(transmission, complete=False).rejects(index)
         return [] if rejected else absent
 
     def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:

@@ -69,6 +69,16 @@ class BatchedScreen:
             out.append(verdict)
         return out
 
+    def rejects(self, index: int) -> bool:
+        """Whether motor ``index`` is rejected by the batched groups, known from the tasks at hand."""
+        if not self.groups or not self.at_hand:
+            return False
+        position, failed = self._verdicts[index]
+        if position >= len(self.groups):
+            return False
+        # a task not at hand may fail an earlier group, or more of this one
+        return self.complete or (position == 0 and len(failed) == len(self.groups[0]))
+
     def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
         """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
         passes them, or a task not at hand could change how it fails).
@@ -76,13 +86,9 @@ class BatchedScreen:
         Its checks are those made one by one up to the failing group (every task: the screen stops
         after the first group that fails on any), read from the batches.
         """
-        if not self.groups or not self.at_hand:
+        if not self.rejects(index):
             return None
         position, failed = self._verdicts[index]
-        if position >= len(self.groups):
-            return None
-        if not self.complete and (position > 0 or len(failed) < len(self.groups[position])):
-            return None  # a task not at hand may fail an earlier group, or more of this one
         made = tuple(check.name for g in self.groups[: position + 1] for check in g)
         checks = ScreenedChecks(self.tasks, made, self._batches, index, failed)
         return Candidate(Drivetrain(motor, transmission), checks, screened=True)
