@@ -48,3 +48,8 @@ def test_a_task_not_at_hand_is_needed_unless_the_first_group_fails_on_the_tasks_
     assert first.failed_checks == ["inertia_ratio"]  # the edited task fails the first group: not the speed
     assert list(first.checks["unedited"]) == ["inertia_ratio"]
     assert whole.candidate(None, None, 2) is None
+
+
+def test_with_no_task_at_hand_nothing_is_decided():
+    screen = BatchedScreen(GROUPS, ("a", "b"), (None, None), lambda task: _batches([2.0], [2.0]))
+    assert not screen.rejects(0) and screen.candidate(None, None, 0) is None

@@ -195,16 +195,16 @@ class TaskSamples:
 
     @cached_property
     def digest(self) -> bytes:
-        return task_digest(self.task)
-
-
-def task_digest(task: TaskMotion) -> bytes:
-    """What a task's responses read of it, hashed: its samples, times, name, repetition and required life."""
-    digest = hashlib.blake2b(digest_size=16)
-    for array in (task.t, task.q, task.qd, task.qdd, task.payload_kg):
-        digest.update(np.ascontiguousarray(array, dtype=np.float64).tobytes())
-    digest.update(repr((task.name, task.repeat, task.required_life_h)).encode())
-    return digest.digest()
+        """What the task's responses read of it, hashed: its samples (the distinct rows by their
+        stretches' digests, made for the cache anyway, and each sample's row), its times, name,
+        repetition and required life."""
+        digest = hashlib.blake2b(digest_size=16)
+        for start, stop, stretch in self.state.stretch_digests:
+            digest.update(repr((start, stop)).encode() + stretch)
+        for array in (self.spread.astype(np.int64), np.asarray(self.task.t, dtype=np.float64)):
+            digest.update(np.ascontiguousarray(array).tobytes())
+        digest.update(repr((self.task.name, self.task.repeat, self.task.required_life_h)).encode())
+        return digest.digest()
 
 
 def distinct_samples(task: TaskMotion) -> tuple[np.ndarray, np.ndarray]:

@@ -44,40 +44,42 @@ class BatchedScreen:
         return all(batches is not None for batches in self.at_hand)
 
     @cached_property
-    def _failing(self) -> dict[str, np.ndarray]:
+    def _failing(self) -> dict[str, list[bool]]:
         """Per check, which motors fail it on some task at hand (as CheckResult.passed reads it)."""
         hand = [batches for batches in self.at_hand if batches is not None]
-        return {
-            check.name: np.logical_or.reduce([b[check.name].utilisation > 1.0 for b in hand])
-            for group in self.groups
-            for check in group
-        }
+        out = {}
+        for group in self.groups:
+            for check in group:
+                fails = hand[0][check.name].utilisation > 1.0
+                for batches in hand[1:]:
+                    fails = fails | (batches[check.name].utilisation > 1.0)
+                out[check.name] = fails
+        return {name: fails.tolist() for name, fails in out.items()}
 
     @cached_property
-    def _verdicts(self) -> list[tuple[int, frozenset[str]]]:
-        """Per motor: the position of the first group it fails on a task at hand (len(groups): none), and
-        the checks of that group it fails."""
-        failing = {name: fails.tolist() for name, fails in self._failing.items()}
-        out = []
-        for index in range(len(next(iter(failing.values())))):
-            verdict: tuple[int, frozenset[str]] = (len(self.groups), frozenset())
-            for position, group in enumerate(self.groups):
-                failed = frozenset(check.name for check in group if failing[check.name][index])
-                if failed:
-                    verdict = (position, failed)
-                    break
-            out.append(verdict)
-        return out
+    def _positions(self) -> list[int]:
+        """Per motor, the position of the first group it fails on a task at hand (len(groups): none)."""
+        first = np.full(len(next(iter(self._failing.values()))), len(self.groups))
+        for position in reversed(range(len(self.groups))):
+            fails = np.zeros(first.size, dtype=bool)
+            for check in self.groups[position]:
+                fails |= np.array(self._failing[check.name])
+            first[fails] = position
+        return first.tolist()
+
+    def _failed(self, index: int, position: int) -> frozenset[str]:
+        """The checks of group ``position`` that motor ``index`` fails on a task at hand."""
+        return frozenset(check.name for check in self.groups[position] if self._failing[check.name][index])
 
     def rejects(self, index: int) -> bool:
         """Whether motor ``index`` is rejected by the batched groups, known from the tasks at hand."""
-        if not self.groups or not self.at_hand:
+        if not self.groups or all(batches is None for batches in self.at_hand):
             return False
-        position, failed = self._verdicts[index]
+        position = self._positions[index]
         if position >= len(self.groups):
             return False
         # a task not at hand may fail an earlier group, or more of this one
-        return self.complete or (position == 0 and len(failed) == len(self.groups[0]))
+        return self.complete or (position == 0 and len(self._failed(index, 0)) == len(self.groups[0]))
 
     def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
         """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
@@ -88,7 +90,8 @@ class BatchedScreen:
         """
         if not self.rejects(index):
             return None
-        position, failed = self._verdicts[index]
+        position = self._positions[index]
+        failed = self._failed(index, position)
         made = tuple(check.name for g in self.groups[: position + 1] for check in g)
         checks = ScreenedChecks(self.tasks, made, self._batches, index, failed)
         return Candidate(Drivetrain(motor, transmission), checks, screened=True)
