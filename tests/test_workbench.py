@@ -154,16 +154,21 @@ def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_sum
     titles = [a["text"] for a in layout["annotations"]]
     for axis, record in cli_summary["axes"].items():
         assert f"<b>{axis}</b>: {record['motor']}" in titles
-    # the time stamps along each operating curve (drawn by WebGL, as chromium has it): at those samples' times
+    # the time stamps along each operating curve (one trace of marks per axis): at that task's samples' times
     marks = page.evaluate(
         "document.getElementById('torque-speed').data.filter((t) => t.name.endsWith(' marks'))"
-        ".map((t) => ({type: t.type, text: t.text.filter((s) => s), x: t.x}))"
+        ".map((t) => ({text: t.text, hover: t.hovertext}))"
     )
-    assert len(marks) == 6 * len(cli_summary["tasks"]) and {m["type"] for m in marks} == {"scattergl"}
-    times = page.evaluate("window.workbench.last.plot.tasks[0].t_s")
-    stamps = [float(s) for s in marks[0]["text"]]
-    assert stamps[0] == 0.0 and len(stamps) >= 5 and all(b > a for a, b in itertools.pairwise(stamps))
-    assert all(min(abs(t - s) for t in times) < 5e-3 for s in stamps)
+    assert len(marks) == 6
+    for k, task in enumerate(cli_summary["tasks"]):
+        times = page.evaluate(f"window.workbench.last.plot.tasks[{k}].t_s")
+        stamps = [
+            float(text)
+            for text, hover in zip(marks[0]["text"], marks[0]["hover"], strict=True)
+            if text and hover.startswith(f"{task['name']}: ")
+        ]
+        assert stamps[0] == 0.0 and 4 <= len(stamps) <= 9 and all(b > a for a, b in itertools.pairwise(stamps))
+        assert all(min(abs(t - s) for t in times) < 5e-3 for s in stamps)
     for axis, record in cli_summary["axes"].items():
         row = page.locator(f'#selection-table tr[data-axis="{axis}"]')
         assert record["motor"] in row.inner_text()

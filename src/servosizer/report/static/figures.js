@@ -13,18 +13,14 @@ const Figures = (() => {
     return task.moves[Math.min(task.move_index[n], task.moves.length - 1)];
   }
 
-  // Whether the browser draws WebGL: the workbench's time stamps are then drawn by it (their text
-  // is the costliest part of an SVG redraw); without it, as SVG.
-  const WEBGL = (() => {
-    try { return Boolean(document.createElement("canvas").getContext("webgl")); } catch (error) { return false; }
-  })();
-  const MARKS = WEBGL ? "scattergl" : "scatter"; // the trace type of the time stamps of a figure redrawn on edits
+  // The most time stamps along one operating curve (every 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2 or 5 s).
+  const STAMPS = 8;
 
   // One axis's torque-speed traces on the subplot with axes x<ref>, y<ref>: the chosen motor's
   // envelopes, each task's operating curve with time stamps as in the paper's Fig. 2 and its moves'
-  // starts marked (as ``marks``, a Plotly trace type); the legend entries only where ``legend``.
-  // Returns the traces and the torque reach.
-  function axisTraces(axis, tasks, ref, legend, marksType = "scatter") {
+  // starts marked (the marks of every task in one trace: a trace fewer per task to draw); the legend
+  // entries only where ``legend``. Returns the traces and the torque reach.
+  function axisTraces(axis, tasks, ref, legend) {
     const traces = [];
     let reach = 0;
     const on = (trace) => ({ ...trace, xaxis: `x${ref}`, yaxis: `y${ref}`, showlegend: legend && trace.showlegend !== false, legendgroup: trace.name });
@@ -34,6 +30,12 @@ const Figures = (() => {
       traces.push(on({ x: axis.envelopes.peak.speed_rad_s, y: axis.envelopes.peak.torque_nm, name: `peak${suffix}`, mode: "lines", line: { color: "#444", width: 1.5, dash: "dash" }, hoverinfo: "skip" }));
       for (const value of axis.envelopes.continuous.torque_nm) reach = Math.max(reach, Math.abs(value));
     }
+    // the moves' starts (diamonds) and the time stamps along the curves (dots with the time)
+    const marks = { x: [], y: [], text: [], hover: [], symbol: [], size: [], colour: [] };
+    const mark = (curve, task, n, colour, text, hover, symbol, size) => {
+      marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push(text);
+      marks.hover.push(`${curve.task}: ${hover}`); marks.symbol.push(symbol); marks.size.push(size); marks.colour.push(colour);
+    };
     axis.curves.forEach((curve, k) => {
       const colour = COLOURS[k % COLOURS.length];
       const task = tasks[k];
@@ -44,26 +46,21 @@ const Figures = (() => {
         hovertemplate: `${axis.axis}: t = %{customdata[0]:.3f} s, %{customdata[1]}<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<br>` +
           "s = %{customdata[2]:.4f}, %{customdata[3]:.4f}, %{customdata[4]:.4f} m<br>θ4..6 = %{customdata[5]:.3f}, %{customdata[6]:.3f}, %{customdata[7]:.3f} rad<extra>" + curve.task + "</extra>",
       }));
-      // the moves' starts (diamonds) and the time stamps along the curve (dots with the time), one trace
-      const marks = { x: [], y: [], text: [], hover: [], symbol: [], size: [] };
       task.move_index.forEach((move, n) => {
-        if (n > 0 && move === task.move_index[n - 1]) return;
-        marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push("");
-        marks.hover.push(`${moveName(task, n)} starts`); marks.symbol.push("diamond-open"); marks.size.push(9);
+        if (n === 0 || move !== task.move_index[n - 1]) mark(curve, task, n, colour, "", `${moveName(task, n)} starts`, "diamond-open", 9);
       });
       const duration = task.t_s[task.t_s.length - 1] - task.t_s[0];
-      const step = [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5].find((s) => duration / s <= 14) || 10;
+      const step = [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5].find((s) => duration / s <= STAMPS) || 10;
       let next = 0;
       task.t_s.forEach((t, n) => {
         if (t + 1e-9 < next) return;
-        marks.x.push(curve.speed_rad_s[n]); marks.y.push(curve.torque_nm[n]); marks.text.push(t.toFixed(2));
-        marks.hover.push(`t = ${t.toFixed(3)} s`); marks.symbol.push("circle"); marks.size.push(5);
+        mark(curve, task, n, colour, t.toFixed(2), `t = ${t.toFixed(3)} s`, "circle", 5);
         next += step;
       });
-      traces.push(on({ type: marksType, x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
-        showlegend: false, name: `${curve.task} marks`, marker: { color: colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: colour },
-        hovertemplate: "%{hovertext}<extra>" + curve.task + "</extra>" }));
     });
+    traces.push(on({ x: marks.x, y: marks.y, text: marks.text, hovertext: marks.hover, mode: "markers+text", textposition: "top right",
+      showlegend: false, name: `${axis.axis} marks`, marker: { color: marks.colour, size: marks.size, symbol: marks.symbol }, textfont: { size: 9, color: marks.colour },
+      hovertemplate: "%{hovertext}<extra></extra>" }));
     return { traces, reach };
   }
 
@@ -86,9 +83,7 @@ const Figures = (() => {
   }
 
   // Every axis's torque-speed diagram as the subplots of one figure (the workbench's: one figure
-  // draws in about two thirds of the time of six), two rows of three, one legend; the time stamps
-  // and the moves' starts drawn by WebGL where the browser has it (one context for the figure: a
-  // redraw 90 -> 65 ms in headless chromium).
+  // draws in about two thirds of the time of six), two rows of three, one legend.
   function torqueSpeedGrid(div, plot) {
     const traces = [];
     const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
@@ -96,7 +91,7 @@ const Figures = (() => {
       annotations: [] };
     plot.axes.forEach((axis, i) => {
       const ref = i === 0 ? "" : String(i + 1);
-      const part = axisTraces(axis, plot.tasks, ref, i === 0, MARKS);
+      const part = axisTraces(axis, plot.tasks, ref, i === 0);
       traces.push(...part.traces);
       layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } } };
       layout[`yaxis${ref}`] = { ...TORQUE_AXIS, title: { text: "M [N·m]", font: { size: 11 } }, range: [-1.3 * part.reach, 1.3 * part.reach] };
@@ -201,5 +196,5 @@ const Figures = (() => {
     return Plotly.react(div, traces, layout, CONFIG);
   }
 
-  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS, MARKS };
+  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS };
 })();

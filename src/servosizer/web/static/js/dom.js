@@ -6,6 +6,12 @@ export function element(tag, attributes = {}, text = "") {
   return node;
 }
 
+// Resolves once the page has been painted with what was drawn before the call: the next frame's
+// callback, then a task after it (the frame's style, layout and paint are part of an edit's latency).
+export function painted() {
+  return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+}
+
 export function setStatus(text, kind = "") {
   const status = document.getElementById("status");
   status.textContent = text;

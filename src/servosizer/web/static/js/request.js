@@ -1,5 +1,5 @@
 // The request loop: every edit posts the whole input; the answers are drawn as they come.
-import { setStatus } from "./dom.js";
+import { painted, setStatus } from "./dom.js";
 import { clearErrors, showError } from "./errors.js";
 import { options, pins } from "./pins.js";
 import { cancelIdleSimulation, simulateWhenIdle } from "./simulation.js";
@@ -48,7 +48,8 @@ export async function run() {
     } else {
       clearErrors();
       draw(answer.data);
-      const elapsed = performance.now() - started;
+      await painted();
+      const elapsed = performance.now() - started; // from the edit to the answer on screen
       state.latencies.push(elapsed);
       document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
       state.lastBody = answer.data.summary.complete ? body : null;

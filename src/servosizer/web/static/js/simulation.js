@@ -3,7 +3,7 @@
 // tracking error with the saturation intervals, and the torque each drive applies over its
 // torque-speed diagram. A gain edit simulates again (the server keeps the sizing); a task edit
 // simulates once the sizing is drawn.
-import { element } from "./dom.js";
+import { element, painted } from "./dom.js";
 import { post } from "./request.js";
 import { state } from "./state.js";
 
@@ -63,7 +63,8 @@ async function runSimulations() {
     }
     if (state.simulationPending) continue; // a newer edit comes first
     drawSimulation(answer.data);
-    const elapsed = performance.now() - started;
+    await painted();
+    const elapsed = performance.now() - started; // from the edit to the figures on screen
     state.simulationLatencies.push(elapsed);
     document.getElementById("sim-status").textContent = `simulated in ${elapsed.toFixed(0)} ms (from the edit to the figures)`;
     document.body.dataset.simulation = "ready";
@@ -125,8 +126,7 @@ function drawError(plot) {
 }
 
 // Per axis, the torque the drive applies (simulated, with time stamps as in the paper's Fig. 2) over
-// the sizing's inverse-dynamics torque and the motor's peak envelope, for the task chosen in the view (the
-// time stamps drawn by WebGL where the browser has it, as the torque-speed grid's).
+// the sizing's inverse-dynamics torque and the motor's peak envelope, for the task chosen in the view.
 function drawTorques(plot) {
   const select = document.getElementById("sim-task");
   const previous = select.value;
@@ -154,14 +154,14 @@ function drawTorques(plot) {
       customdata: task.t_s, hovertemplate: `M${a + 1}: t = %{customdata:.3f} s<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<extra></extra>` }));
     const marks = { x: [], y: [], text: [] };
     const duration = task.t_s[task.t_s.length - 1] - task.t_s[0];
-    const step = [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5].find((s) => duration / s <= 14) || 10;
+    const step = [0.05, 0.1, 0.2, 0.25, 0.5, 1, 2, 5].find((s) => duration / s <= 8) || 10; // at most 8, as the grid's
     let next = task.t_s[0];
     task.t_s.forEach((t, n) => {
       if (t + 1e-9 < next) return;
       marks.x.push(speed[n]); marks.y.push(torque[n]); marks.text.push(t.toFixed(2));
       next += step;
     });
-    traces.push(on({ ...marks, type: Figures.MARKS, mode: "markers+text", textposition: "top right", name: "time marks", showlegend: false, marker: { color: COLOURS[0], size: 4 }, textfont: { size: 9, color: COLOURS[0] }, hoverinfo: "skip" }));
+    traces.push(on({ ...marks, mode: "markers+text", textposition: "top right", name: "time marks", showlegend: false, marker: { color: COLOURS[0], size: 4 }, textfont: { size: 9, color: COLOURS[0] }, hoverinfo: "skip" }));
     const reach = Math.max(...torque.map(Math.abs), 1e-6) * 1.3;
     layout[`xaxis${ref}`] = { title: { text: "ω [rad/s]", font: { size: 11 } }, zeroline: true, ticklabeloverflow: "allow" };
     layout[`yaxis${ref}`] = { title: { text: "M [N·m]", font: { size: 11 } }, zeroline: true, range: [-reach, reach], ticklabeloverflow: "allow" };
