@@ -128,15 +128,15 @@ def every_axis(evaluator: Evaluator, steps: list[Steps]) -> list[AxisSelection]:
     """Each axis's steps run side by side: the responses they wait for evaluated together (one call per
     task for all the axes that wait), each axis resumed in turn; the selections in axis order."""
     done: dict[int, AxisSelection] = {}
-    waiting = {axis: None for axis in range(len(steps))}
+    waiting = list(range(len(steps)))
     while waiting:
         needs: list[tuple[Transmission, int]] = []
-        for axis in list(waiting):
+        for axis in waiting:
             try:
-                needs += steps[axis].send(waiting[axis])
+                needs += next(steps[axis])
             except StopIteration as stop:
                 done[axis] = stop.value
-                del waiting[axis]
+        waiting = [axis for axis in waiting if axis not in done]
         evaluator.prefetch(needs)
     return [done[axis] for axis in range(len(steps))]
 
