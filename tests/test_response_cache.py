@@ -20,7 +20,7 @@ from servosizer.sizing.evaluated_responses import EvaluatedResponses
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.response import axis_responses
 from servosizer.sizing.response_cache import ResponseCache, stretches
-from servosizer.sizing.selection import SizingOptions
+from servosizer.sizing.selection import Pin, SizingOptions
 from servosizer.web import service
 
 
@@ -202,3 +202,24 @@ def test_an_edited_catalog_entry_is_checked_again_on_a_task_left_unedited(docume
     after = _summary(edited, cache, tasks)
     assert after == _summary(edited)
     assert json.loads(after)["axes"]["M1"]["checks"] != before["axes"]["M1"]["checks"]  # the edit is seen
+
+
+def test_options_and_pins_switched_between_sizings_on_one_cache_answer_as_without_it(documents):
+    """What a response keeps once read (batches, masks, check results) is found by the options and the
+    parts: edits sized one after another on one cache with other loss models, inertia-ratio limits and
+    pins must each answer as the same request without any cache."""
+    cache, tasks = ResponseCache(), SampledTasks()
+    steps = [
+        (SizingOptions(), None),
+        (SizingOptions(losses="efficiency"), None),
+        (SizingOptions(inertia_ratio_max=5.0), {0: Pin(motor="SGM7J-08A"), 4: Pin(transmission="NPT005 MF i=8")}),
+        (SizingOptions(), None),
+    ]
+    for k, (options, pinned) in enumerate(steps):
+        task = copy.deepcopy(documents.task)
+        move = task["task"][k % 2]["move"][0]
+        move["acceleration_m_s2"] = round(move["acceleration_m_s2"] * (0.9 + 0.02 * k), 6)
+        edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
+        cached, machine = service.size(edited, options, pinned, cache, tasks)
+        plain, _ = service.size(edited, options, pinned)
+        assert summary_dict(cached, machine, edited.sources) == summary_dict(plain, machine, edited.sources), k
