@@ -10,7 +10,7 @@ import numpy as np
 from scipy.interpolate import BPoly
 
 from servosizer.motion.task_motion import TaskMotion
-from servosizer.runtime import Machine
+from servosizer.runtime import Machine, Result
 
 from ...io.errors import InputError
 
@@ -153,10 +153,13 @@ class SimulationResult:
         return np.trapezoid(self.saturated.astype(float), self.t, axis=0)
 
 
-def tracking_errors(machine: Machine, q: np.ndarray, q_ref: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The TCP position error (m) and orientation error angle (rad) of q against q_ref, per sample."""
+def tracking_errors(
+    machine: Machine, q: np.ndarray, q_ref: np.ndarray, wanted: Result | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The TCP position error (m) and orientation error angle (rad) of q against q_ref, per sample
+    (``wanted``: q_ref's direct kinematics, when kept)."""
     actual = machine.direct_kinematics(q, check=False)
-    wanted = machine.direct_kinematics(q_ref, check=False)
+    wanted = machine.direct_kinematics(q_ref, check=False) if wanted is None else wanted
     tcp_error = np.linalg.norm(actual.vector("tcp_") - wanted.vector("tcp_"), axis=1)
     relative = np.einsum("nji,njk->nik", wanted.rotation(), actual.rotation())
     skew = relative - relative.transpose(0, 2, 1)

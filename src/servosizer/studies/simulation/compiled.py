@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from servosizer.motion.task_motion import TaskMotion
-from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machine
+from servosizer.runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
 from servosizer.runtime.closed_loop import CONTROLLER_CODES, Cases, EngineResult, Grid, run_engine
 from servosizer.sizing.catalog import Motor
 
@@ -56,6 +56,19 @@ def make_grid(machine: Machine, reference: Reference, ticks: np.ndarray, substep
     key = (ticks.size, float(ticks[0]), float(ticks[-1]), substeps, machine.identity)
     if key not in reference.grids:
         reference.grids[key] = _grid(machine, reference, ticks, substeps)
+    return reference.grids[key]
+
+
+def _at_ticks(machine: Machine, reference: Reference, ticks: np.ndarray) -> tuple[np.ndarray, np.ndarray, Result]:
+    """The reference's positions and rates at the ticks and their direct kinematics, kept on the
+    reference for the next run (a gain edit simulates the same task on the same ticks); read-only."""
+    key = ("ticks", ticks.size, float(ticks[0]), float(ticks[-1]), machine.identity)
+    if key not in reference.grids:
+        q_ref, qd_ref = reference.position(ticks), reference.position(ticks, 1)
+        wanted = machine.direct_kinematics(q_ref, check=False)
+        for array in (q_ref, qd_ref, wanted.array):
+            array.setflags(write=False)
+        reference.grids[key] = (q_ref, qd_ref, wanted)
     return reference.grids[key]
 
 
@@ -337,8 +350,8 @@ def simulate_compiled(
     reference = run.reference
     t = run.ticks
     q = history["q"][:, 0]
-    q_ref = reference.position(t)
-    tcp_error, orientation_error = tracking_errors(machine, q, q_ref)
+    q_ref, qd_ref, wanted = _at_ticks(machine, reference, t)
+    tcp_error, orientation_error = tracking_errors(machine, q, q_ref, wanted)
     count = int(run.substeps[0])
     return SimulationResult(
         task=task,
@@ -347,7 +360,7 @@ def simulate_compiled(
         q=q,
         qd=history["qd"][:, 0],
         q_ref=q_ref,
-        qd_ref=reference.position(t, 1),
+        qd_ref=qd_ref,
         torque_command_nm=history["command_nm"][:, 0],
         torque_nm=history["torque_nm"][:, 0],
         torque_limit_nm=history["limit_nm"][:, 0],
