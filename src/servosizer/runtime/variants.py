@@ -40,8 +40,8 @@ def per_drive(
     are evaluated once (with ``qdd_per_drive``, those given the same array). ``qdd_per_drive``
     gives each drive its own accelerations (a direction probed per variant). ``columns`` names,
     per drive, the outputs to keep: each thread then evaluates into one buffer it reuses and only
-    those columns are copied out (a result of every
-    output per drive would touch fresh memory on every call).
+    those columns are copied out (a result of every output per drive would touch fresh memory on
+    every call).
     """
     q, qd, qdd = state
     qd, changed = friction_speeds(qd, options)

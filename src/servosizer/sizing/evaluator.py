@@ -42,8 +42,6 @@ class Evaluator:
     ) -> None:
         self.machine, self.tasks, self.catalog, self.options, self.drive = machine, tasks, catalog, options, drive
         self.pinned = pinned or {}
-        self.cache = cache
-        self.lazy = lazy
         self._evaluated = EvaluatedResponses(
             machine, tasks, drive, options.friction, self._requests, cache, lazy, {} if samples is None else samples
         )
@@ -114,7 +112,7 @@ class Evaluator:
         if not absent or index is None:
             return absent
         if decide:
-            hand = [task for task in range(len(self.tasks)) if found[task] is not None]
+            hand = self._at_hand(transmission)
             rejected = any(not self._batched_passing(self.response_on(transmission, k))[index] for k in hand)
         else:
             rejected = self._screen(transmission, complete=False).rejects(index)

@@ -27,9 +27,8 @@ class MotorTable:
 
     @cached_property
     def key(self) -> bytes:
-        """The motors by what the batched checks read of them, hashed (a kept batch is found by it)."""
-        figures = [(m.name, m.rotor_inertia_kg_m2, m.max_speed_rad_s, m.continuous_points_rpm_nm) for m in self.motors]
-        return hashlib.blake2b(repr(figures).encode(), digest_size=16).digest()
+        """The motors in order by their figures (:attr:`Part.digest`), hashed: a kept batch is found by it."""
+        return hashlib.blake2b(b"".join(motor.digest for motor in self.motors), digest_size=16).digest()
 
     @cached_property
     def index(self) -> dict[str, int]:

@@ -44,27 +44,21 @@ class BatchedScreen:
         return all(batches is not None for batches in self.at_hand)
 
     @cached_property
-    def _failing(self) -> dict[str, list[bool]]:
+    def _failing(self) -> dict[str, np.ndarray]:
         """Per check, which motors fail it on some task at hand (as CheckResult.passed reads it)."""
         hand = [batches for batches in self.at_hand if batches is not None]
-        out = {}
-        for group in self.groups:
-            for check in group:
-                fails = hand[0][check.name].utilisation > 1.0
-                for batches in hand[1:]:
-                    fails = fails | (batches[check.name].utilisation > 1.0)
-                out[check.name] = fails
-        return {name: fails.tolist() for name, fails in out.items()}
+        return {
+            check.name: np.logical_or.reduce([batches[check.name].utilisation > 1.0 for batches in hand])
+            for group in self.groups
+            for check in group
+        }
 
     @cached_property
     def _positions(self) -> list[int]:
         """Per motor, the position of the first group it fails on a task at hand (len(groups): none)."""
         first = np.full(len(next(iter(self._failing.values()))), len(self.groups))
         for position in reversed(range(len(self.groups))):
-            fails = np.zeros(first.size, dtype=bool)
-            for check in self.groups[position]:
-                fails |= np.array(self._failing[check.name])
-            first[fails] = position
+            first[np.logical_or.reduce([self._failing[check.name] for check in self.groups[position]])] = position
         return first.tolist()
 
     def _failed(self, index: int, position: int) -> frozenset[str]:

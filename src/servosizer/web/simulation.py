@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import hashlib
 import math
-import threading
-from collections import OrderedDict
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -19,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from servosizer.io.errors import InputError
+from servosizer.io.recent import Recent
 from servosizer.io.summaries import summary_record
 from servosizer.motion.task_motion import TaskMotion
 from servosizer.report.simulation_summary import simulation_summary
@@ -49,22 +48,11 @@ class RecentSizings:
     """The sizings of the last ``size`` inputs (documents, options, pins), by a digest of them."""
 
     def __init__(self, size: int = 4) -> None:
-        self.size = size
-        self._entries: OrderedDict[str, SizedMachine] = OrderedDict()
-        self._lock = threading.Lock()
+        self._recent: Recent[SizedMachine] = Recent(size)
 
     def get(self, key_text: str, compute: Callable[[], tuple[Sizing, Machine]]) -> SizedMachine:
         key = hashlib.sha256(key_text.encode()).hexdigest()
-        with self._lock:
-            if key in self._entries:
-                self._entries.move_to_end(key)
-                return self._entries[key]
-        entry = SizedMachine(*compute())
-        with self._lock:
-            self._entries[key] = entry
-            while len(self._entries) > self.size:
-                self._entries.popitem(last=False)
-        return entry
+        return self._recent.get(key, lambda: SizedMachine(*compute()))[0]
 
 
 def simulation_answer(sized: SizedMachine, documents: Documents, settings: SimulationRequest) -> dict[str, Any]:
