@@ -83,8 +83,9 @@ const Figures = (() => {
   }
 
   // Every axis's torque-speed diagram as the subplots of one figure (the workbench's: one figure
-  // draws in about two thirds of the time of six), two rows of three, one legend.
-  function torqueSpeedGrid(div, plot) {
+  // draws in about two thirds of the time of six), two rows of three, one legend; with ``instant``
+  // ({k, t}), the marker of task k's time t on every subplot, drawn with them (as instantGrid's).
+  function torqueSpeedGrid(div, plot, instant = null) {
     const traces = [];
     const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
       margin: { l: 60, r: 10, t: 40, b: 50 }, legend: { orientation: "h", y: -0.1, font: { size: 10 } }, uirevision: "torque-speed",
@@ -98,6 +99,7 @@ const Figures = (() => {
       layout.annotations.push({ text: `<b>${axis.axis}</b>: ${axis.motor || "no passing drive train"}`, xref: `x${ref} domain`, yref: `y${ref} domain`,
         x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
     });
+    if (instant) layout.shapes = plot.axes.map((axis, i) => marker(axis, plot.tasks, instant.k, instant.t, i === 0 ? "" : String(i + 1)));
     layout.title = { text: "torque-speed diagrams (numbers: time from the start, s; zoom out for the peak envelope)", font: { size: 12 } };
     return Plotly.react(div, traces, layout, CONFIG);
   }

@@ -3,13 +3,14 @@ import { element } from "./dom.js";
 import { state } from "./state.js";
 
 // -- drawing --------------------------------------------------------------------------------------
+// The 3D view's pose follows once the new task's frames come (request.drawFrames); the diagrams'
+// marker of the slider's instant is drawn with them.
 export function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
   drawSelection(data.plot.selection);
   drawPlots(data.plot);
   drawChecks(data.plot, data.summary);
-  if (state.frames) setTimeout(() => { if (state.last === data) showFrame(); }, 0); // the marker on the new diagrams
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
@@ -38,6 +39,15 @@ export function showFrame() {
   Figures.instantGrid("torque-speed", state.last.plot, k, t);
 }
 
+// The slider's instant (task index and time) while the 3D view's frames are those of the task drawn.
+function shownInstant(plot) {
+  if (!state.frames) return null;
+  const k = Number(document.getElementById("motion-task").value || 0);
+  const frame = state.frames[k];
+  if (!frame || !plot.tasks[k]) return null;
+  return { k, t: frame.t_s[Number(document.getElementById("time-slider").value)] };
+}
+
 // The rows are the server's (report.rows.selection_rows), as the command line and report.html print them.
 export function drawSelection(rows) {
   const table = element("table", { id: "selection-table" });
@@ -58,7 +68,7 @@ export function drawSelection(rows) {
 export function drawPlots(plot) {
   const root = document.getElementById("plots");
   if (!document.getElementById("torque-speed")) root.replaceChildren(element("div", { class: "plot", id: "torque-speed" }));
-  Figures.torqueSpeedGrid("torque-speed", plot);
+  Figures.torqueSpeedGrid("torque-speed", plot, shownInstant(plot));
 }
 
 export function drawChecks(plot, summary) {
