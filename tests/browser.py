@@ -49,3 +49,54 @@ def edit_field(page, path: str, value: str, *, state: str = "ready") -> None:
     field.dispatch_event("change")
     page.wait_for_function(f"Number(document.body.dataset.updates) > {before}", timeout=60_000)
     assert page.evaluate("document.body.dataset.state") == state
+
+
+def screenshot_pixels(page, selector: str):
+    """The element's screenshot as an (h, w, 3) array of integers."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(page.locator(selector).screenshot())).convert("RGB")).astype(int)
+
+
+def drawn_afresh(page, ids: list[str], redraw: str) -> None:
+    """Purge the figures ``ids`` and draw them afresh by ``redraw`` (a page script: an async arrow
+    function), as a first drawing does, then wait for the paint."""
+    page.evaluate(
+        """async ([ids, redraw]) => {
+            for (const id of ids) { Plotly.purge(id); delete document.getElementById(id).dataset.outline; }
+            await (eval(redraw))();
+            for (const id of ids) {
+                if (document.getElementById(id).dataset.drawn !== "afresh") throw new Error(id + " not afresh");
+            }
+            await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+        }""",
+        [ids, redraw],
+    )
+
+
+#: What a Plotly figure shows, read from its SVG: every trace's line, its points and their texts with
+#: their positions (sorted: the order they are stacked in is left out), the axes' tick labels.
+FIGURE_GEOMETRY = """(id) => {
+    const root = document.getElementById(id);
+    const attr = (node, name) => node.getAttribute(name) || "";
+    const point = (p) => attr(p, "transform") + attr(p, "d") + attr(p, "style");
+    const text = (t) => `${t.textContent}@${attr(t, "transform")}${attr(t, "x")},${attr(t, "y")}${attr(t, "style")}`;
+    const traces = [...root.querySelectorAll(".scatterlayer .trace")].map((trace) => ({
+        lines: [...trace.querySelectorAll("path.js-line")].map((p) => attr(p, "d")),
+        points: [...trace.querySelectorAll("path.point")].map(point).sort(),
+        texts: [...trace.querySelectorAll("g.textpoint text")].map(text).sort(),
+    }));
+    const ticks = [...root.querySelectorAll(".xtick text, .ytick text")].map(text);
+    const shapes = [...root.querySelectorAll(".shapelayer path")].map((p) => attr(p, "d"));
+    return { traces, ticks, shapes };
+}"""
+
+
+def differing_pixels(a, b) -> int:
+    """How many pixels two equal-sized screenshots differ in (all of them where the sizes differ)."""
+    if a.shape != b.shape:
+        return max(a.size, b.size) // 3
+    return int((abs(a - b).sum(axis=2) > 0).sum())

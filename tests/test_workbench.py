@@ -22,6 +22,7 @@ from servosizer.report.skeleton import skeletons
 from servosizer.report.summary import SAMPLE_COLUMNS
 from servosizer.web.limits import MAX_BODY_BYTES
 
+from .browser import FIGURE_GEOMETRY, differing_pixels, drawn_afresh, screenshot_pixels
 from .browser import edit_field as _edit
 from .browser import open_page as _open
 from .conftest import ROOT
@@ -194,6 +195,33 @@ def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path
             (checks["rms_torque"]["utilisation"] for checks in summary["axes"][axis]["checks"].values()),
         )
         assert _utilisation(page, axis, "rms_torque") == pytest.approx(worst, rel=1e-9)
+    assert not errors, errors
+    context.close()
+
+
+@pytest.mark.slow
+def test_an_edit_drawn_in_place_shows_what_a_fresh_drawing_shows(browser, server):
+    """An edit that changes only the numbers updates the diagrams in place (Plotly.animate): the page
+    then shows, pixel for pixel, what the same answer drawn afresh (Plotly.react) shows."""
+    context, page, errors = _open(browser, server)
+    page.wait_for_function("window.workbench.frames && document.body.dataset.state === 'ready'", timeout=60_000)
+    before = screenshot_pixels(page, "#torque-speed")
+    _edit(page, "task.1.move.0.acceleration_m_s2", "2.5")
+    assert page.evaluate("document.getElementById('torque-speed').dataset.drawn") == "in place"
+    in_place = screenshot_pixels(page, "#torque-speed")
+    shown = page.evaluate(FIGURE_GEOMETRY, "torque-speed")
+    assert differing_pixels(before, in_place) > 1000  # the edit moved the curves
+    script = """async () => {
+        const views = await import("./js/views.js");
+        await views.drawPlots(window.workbench.last.plot);
+        views.showFrame();
+    }"""
+    drawn_afresh(page, ["torque-speed"], script)
+    afresh = screenshot_pixels(page, "#torque-speed")
+    # the same lines, points, texts, ticks and markers; the pixels but where coincident marks are
+    # stacked in another order (the points an update adds go on top)
+    assert page.evaluate(FIGURE_GEOMETRY, "torque-speed") == shown
+    assert differing_pixels(in_place, afresh) <= 0.05 * differing_pixels(before, in_place)
     assert not errors, errors
     context.close()
 

@@ -12,7 +12,7 @@ from click.testing import CliRunner
 
 from servosizer.cli import main
 
-from .browser import open_page
+from .browser import FIGURE_GEOMETRY, differing_pixels, drawn_afresh, open_page, screenshot_pixels
 
 
 def _cli_tracking_errors(tmp_path, *options: str) -> dict[str, float]:
@@ -64,6 +64,37 @@ def test_the_simulation_view_is_simulate_and_follows_a_gain_edit(browser, server
         assert edited[task] == pytest.approx(value, rel=1e-9)
         assert edited[task] < 0.8 * shown[task]  # a stiffer loop tracks closer
     assert page.evaluate("document.body.dataset.updates") == updates  # no sizing was asked for
+    assert not errors, errors
+    context.close()
+
+
+@pytest.mark.slow
+def test_a_gain_edit_drawn_in_place_shows_what_a_fresh_drawing_shows(browser, server):
+    """A gain edit updates the simulation's figures in place (Plotly.animate, the ranges with them):
+    they then show what the same answer drawn afresh (Plotly.react) shows."""
+    context, page, errors = open_page(browser, server)
+    _wait_for_simulation(page, 1)
+    figures = ["simulation-error", "simulation-torque"]
+    before = {f: screenshot_pixels(page, f"#{f}") for f in figures}
+    field = page.locator("#sim-bandwidth")
+    field.fill("5")
+    field.dispatch_event("change")
+    _wait_for_simulation(page, 2)
+    shown, in_place = {}, {}
+    for figure in figures:
+        assert page.evaluate(f"document.getElementById('{figure}').dataset.drawn") == "in place"
+        shown[figure] = page.evaluate(FIGURE_GEOMETRY, figure)
+        in_place[figure] = screenshot_pixels(page, f"#{figure}")
+        assert differing_pixels(before[figure], in_place[figure]) > 1000  # a softer loop: other curves
+    script = """async () => {
+        const simulation = await import("./js/simulation.js");
+        await simulation.drawSimulation(window.workbench.simulation);
+    }"""
+    drawn_afresh(page, figures, script)
+    for figure in figures:
+        assert page.evaluate(FIGURE_GEOMETRY, figure) == shown[figure], figure
+        afresh = screenshot_pixels(page, f"#{figure}")
+        assert differing_pixels(in_place[figure], afresh) <= 0.05 * differing_pixels(before[figure], in_place[figure])
     assert not errors, errors
     context.close()
 

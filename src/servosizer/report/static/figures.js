@@ -64,6 +64,57 @@ const Figures = (() => {
     return { traces, reach };
   }
 
+  // An axis range holding ``values`` (arrays of numbers, nulls skipped) with 5 % of the axis's length
+  // clear at each end, as Plotly's autorange pads lines: explicit, so that an update of the data
+  // alone (update()) shows the range a full redraw would.
+  function paddedRange(...values) {
+    let low = Infinity;
+    let high = -Infinity;
+    for (const array of values) for (const value of array) if (value !== null) { low = Math.min(low, value); high = Math.max(high, value); }
+    if (!(high > low)) return low === Infinity ? [-1, 1] : [low - 1, high + 1];
+    const pad = (0.05 / 0.9) * (high - low);
+    return [low - pad, high + pad];
+  }
+
+  // What a drawing is made of but its numbers: the traces without their data arrays, the layout
+  // without its axes' ranges and shapes (update() compares it with the one drawn last).
+  const DATA = new Set(["x", "y", "customdata", "text", "hovertext"]);
+  function outline(traces, layout) {
+    const bare = (key, value) => {
+      if (DATA.has(key) && Array.isArray(value)) return undefined;
+      if ((key === "color" || key === "size" || key === "symbol") && Array.isArray(value)) return undefined;
+      return value;
+    };
+    const frame = {};
+    for (const [key, value] of Object.entries(layout)) {
+      if (key === "shapes") continue;
+      frame[key] = /^[xy]axis/.test(key) && value.range ? { ...value, range: undefined } : value;
+    }
+    return JSON.stringify([traces, frame], bare);
+  }
+
+  // Draw ``traces`` and ``layout`` into the element ``id``: where only the numbers differ from what it
+  // shows (the data, the axes' ranges, the shapes), the traces are updated in place by Plotly.animate
+  // without a redraw of the rest (about half the time of the six subplots' full redraw); otherwise
+  // Plotly.react. Returns a promise resolved once drawn.
+  function update(id, traces, layout, config) {
+    const div = document.getElementById(id);
+    const shape = outline(traces, layout);
+    if (div && div.data && div.dataset.outline === shape) {
+      const ranges = {};
+      for (const [key, value] of Object.entries(layout)) if (/^[xy]axis/.test(key) && value.range) ranges[key] = { range: value.range };
+      const frame = { data: traces, traces: traces.map((_, i) => i), layout: ranges };
+      div.dataset.drawn = "in place";
+      return Plotly.animate(div, frame, { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" })
+        .then(() => Plotly.relayout(div, { shapes: layout.shapes || [] }));
+    }
+    return Plotly.react(id, traces, layout, config).then((drawn) => {
+      drawn.dataset.outline = shape;
+      drawn.dataset.drawn = "afresh";
+      return drawn;
+    });
+  }
+
   const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true, ticklabeloverflow: "allow" };
   const TORQUE_AXIS = { title: { text: "motor torque M [N·m]" }, zeroline: true, ticklabeloverflow: "allow" };
 
@@ -94,14 +145,15 @@ const Figures = (() => {
       const ref = i === 0 ? "" : String(i + 1);
       const part = axisTraces(axis, plot.tasks, ref, i === 0);
       traces.push(...part.traces);
-      layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } } };
+      const speeds = [...axis.curves.map((c) => c.speed_rad_s), ...(axis.envelopes ? [axis.envelopes.continuous.speed_rad_s, axis.envelopes.peak.speed_rad_s] : [])];
+      layout[`xaxis${ref}`] = { ...SPEED_AXIS, title: { text: "ω [rad/s]", font: { size: 11 } }, range: paddedRange(...speeds) };
       layout[`yaxis${ref}`] = { ...TORQUE_AXIS, title: { text: "M [N·m]", font: { size: 11 } }, range: [-1.3 * part.reach, 1.3 * part.reach] };
       layout.annotations.push({ text: `<b>${axis.axis}</b>: ${axis.motor || "no passing drive train"}`, xref: `x${ref} domain`, yref: `y${ref} domain`,
         x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
     });
     if (instant) layout.shapes = plot.axes.map((axis, i) => marker(axis, plot.tasks, instant.k, instant.t, i === 0 ? "" : String(i + 1)));
     layout.title = { text: "torque-speed diagrams (numbers: time from the start, s; zoom out for the peak envelope)", font: { size: 12 } };
-    return Plotly.react(div, traces, layout, CONFIG);
+    return update(div, traces, layout, CONFIG);
   }
 
   // Move the instant's marker of a torque-speed diagram to task k's sample nearest to time t.
@@ -198,5 +250,5 @@ const Figures = (() => {
     return Plotly.react(div, traces, layout, CONFIG);
   }
 
-  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, COLOURS };
+  return { torqueSpeed, torqueSpeedGrid, instant, instantGrid, motion, pose, history, utilisation, update, paddedRange, COLOURS };
 })();

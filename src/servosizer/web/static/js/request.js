@@ -47,7 +47,7 @@ export async function run() {
       state.lastBody = null; // nothing sized to simulate
     } else {
       clearErrors();
-      draw(answer.data);
+      await draw(answer.data);
       await painted();
       const elapsed = performance.now() - started; // from the edit to the answer on screen
       state.latencies.push(elapsed);

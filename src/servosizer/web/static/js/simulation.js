@@ -62,7 +62,7 @@ async function runSimulations() {
       continue;
     }
     if (state.simulationPending) continue; // a newer edit comes first
-    drawSimulation(answer.data);
+    await drawSimulation(answer.data);
     await painted();
     const elapsed = performance.now() - started; // from the edit to the figures on screen
     state.simulationLatencies.push(elapsed);
@@ -73,11 +73,11 @@ async function runSimulations() {
   state.simulating = false;
 }
 
+// Resolves once both figures are drawn.
 export function drawSimulation(data) {
   state.simulation = data;
   drawSummary(data.summary);
-  drawError(data.plot);
-  drawTorques(data.plot);
+  return Promise.all([drawError(data.plot), drawTorques(data.plot)]);
 }
 
 // Per task: the tracking errors and each motor's saturation time (the summary's exact figures).
@@ -120,9 +120,10 @@ function drawError(plot) {
   });
   const layout = { height: 300, margin: { l: 70, r: 10, t: 35, b: 45 }, shapes, uirevision: "simulation-error",
     title: { text: "TCP tracking error (shaded: some drive at its torque limit)", font: { size: 12 } },
-    xaxis: { title: { text: "time t [s]" }, ticklabeloverflow: "allow" }, yaxis: { title: { text: "TCP error [mm]" }, rangemode: "tozero", ticklabeloverflow: "allow" },
+    xaxis: { title: { text: "time t [s]" }, ticklabeloverflow: "allow", range: Figures.paddedRange(...plot.map((task) => task.t_s)) },
+    yaxis: { title: { text: "TCP error [mm]" }, ticklabeloverflow: "allow", range: [0, Figures.paddedRange([0], ...plot.map((task) => task.tcp_error_mm))[1]] },
     legend: { orientation: "h", y: -0.25 } };
-  Plotly.react("simulation-error", traces, layout, CONFIG);
+  return Figures.update("simulation-error", traces, layout, CONFIG);
 }
 
 // Per axis, the torque the drive applies (simulated, with time stamps as in the paper's Fig. 2) over
@@ -163,12 +164,13 @@ function drawTorques(plot) {
     });
     traces.push(on({ ...marks, mode: "markers+text", textposition: "top right", name: "time marks", showlegend: false, marker: { color: COLOURS[0], size: 4 }, textfont: { size: 9, color: COLOURS[0] }, hoverinfo: "skip" }));
     const reach = Math.max(...torque.map(Math.abs), 1e-6) * 1.3;
-    layout[`xaxis${ref}`] = { title: { text: "ω [rad/s]", font: { size: 11 } }, zeroline: true, ticklabeloverflow: "allow" };
+    const speeds = [speed, ...(axis && axis.envelopes ? [axis.envelopes.peak.speed_rad_s] : []), ...(axis && axis.curves[k] ? [axis.curves[k].speed_rad_s] : [])];
+    layout[`xaxis${ref}`] = { title: { text: "ω [rad/s]", font: { size: 11 } }, zeroline: true, ticklabeloverflow: "allow", range: Figures.paddedRange(...speeds) };
     layout[`yaxis${ref}`] = { title: { text: "M [N·m]", font: { size: 11 } }, zeroline: true, range: [-reach, reach], ticklabeloverflow: "allow" };
     const motor = axis ? axis.motor || "" : "";
     layout.annotations.push({ text: `<b>M${a + 1}</b>: ${motor}`, xref: `x${ref} domain`, yref: `y${ref} domain`, x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
   });
-  Plotly.react("simulation-torque", traces, layout, CONFIG);
+  return Figures.update("simulation-torque", traces, layout, CONFIG);
 }
 
 // The view's fields: an edit simulates again (the sizing stays).

@@ -9,8 +9,9 @@ export function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
   drawSelection(data.plot.selection);
-  drawPlots(data.plot);
+  const drawn = drawPlots(data.plot);
   drawChecks(data.plot, data.summary);
+  return drawn; // resolved once the diagrams are drawn
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
@@ -68,7 +69,7 @@ export function drawSelection(rows) {
 export function drawPlots(plot) {
   const root = document.getElementById("plots");
   if (!document.getElementById("torque-speed")) root.replaceChildren(element("div", { class: "plot", id: "torque-speed" }));
-  Figures.torqueSpeedGrid("torque-speed", plot, shownInstant(plot));
+  return Figures.torqueSpeedGrid("torque-speed", plot, shownInstant(plot));
 }
 
 export function drawChecks(plot, summary) {
