@@ -291,6 +291,38 @@ def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, serv
 
 
 @pytest.mark.slow
+def test_edits_typed_in_a_burst_end_on_the_last_ones_answer_and_frames(browser, server):
+    """Edits made while one is sized are sized once it is answered (the newest only); the 3D view's
+    frames are asked for once no edit waits, and are those of the last edit's task."""
+    context, page, errors = _open(browser, server)
+    asked: list[str] = []
+    page.on("request", lambda request: asked.append(request.url.rsplit("/", 1)[-1]) if "/api/" in request.url else None)
+    before = int(page.evaluate("document.body.dataset.updates"))
+    first_end = page.evaluate("window.workbench.frames[0].t_s.at(-1)")
+    field = page.locator('input[data-path="task.0.move.0.acceleration_m_s2"]')
+    for value in ("2.0", "2.5", "3.0", "3.5"):
+        field.fill(value)
+        field.dispatch_event("change")
+    page.wait_for_function(
+        f"Number(document.body.dataset.updates) > {before} && !window.workbench.running "
+        "&& document.body.dataset.state === 'ready'",
+        timeout=60_000,
+    )
+    assert page.evaluate("window.workbench.task.task[0].move[0].acceleration_m_s2") == 3.5
+    sized = page.evaluate("window.workbench.lastBody.task.task[0].move[0].acceleration_m_s2")
+    assert sized == 3.5
+    # the frames shown are the last task's: the same duration as the diagrams' samples
+    for k in range(2):
+        frame_end = page.evaluate(f"window.workbench.frames[{k}].t_s.at(-1)")
+        plot_end = page.evaluate(f"window.workbench.last.plot.tasks[{k}].t_s.at(-1)")
+        assert frame_end == pytest.approx(plot_end, abs=1e-5)  # the diagrams' times to six digits
+    assert abs(page.evaluate("window.workbench.frames[0].t_s.at(-1)") - first_end) > 1e-3  # the edited task's
+    assert asked.count("frames") < asked.count("diagrams")  # none for the edits overtaken
+    assert not errors, errors
+    context.close()
+
+
+@pytest.mark.slow
 def test_pinning_the_choice_keeps_every_figure(browser, server):
     context, page, errors = _open(browser, server)
     before = {axis: _utilisation(page, axis, "rms_torque") for axis in ("M1", "M2", "M3", "M4", "M5", "M6")}

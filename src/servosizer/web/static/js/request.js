@@ -32,7 +32,7 @@ export function refused(answer) {
 
 // An edit is answered in one step: the sizing of the edited input, the automatic selection of every
 // axis not pinned included, drawn when it comes (a newer edit is asked for once it is). The 3D view's
-// frames depend on the task alone: they are asked for once the answer is drawn.
+// frames depend on the task alone: they are asked for once the answer is drawn and no newer edit waits.
 export async function run() {
   state.running = true;
   while (state.pending) {
@@ -53,7 +53,7 @@ export async function run() {
       state.latencies.push(elapsed);
       document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
       state.lastBody = answer.data.summary.complete ? body : null;
-      await drawFrames(body);
+      if (!state.pending) await drawFrames(body); // a newer edit waiting is sized first; its frames follow it
       const complete = answer.data.summary.complete;
       setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
       document.body.dataset.state = "ready";
