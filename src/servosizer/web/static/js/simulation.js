@@ -120,7 +120,7 @@ function drawError(plot) {
   });
   const layout = { height: 300, margin: { l: 70, r: 10, t: 35, b: 45 }, shapes, uirevision: "simulation-error",
     title: { text: "TCP tracking error (shaded: some drive at its torque limit)", font: { size: 12 } },
-    xaxis: { title: { text: "time t [s]" }, ticklabeloverflow: "allow", range: Figures.paddedRange(...plot.map((task) => task.t_s)) },
+    xaxis: { title: { text: "time t [s]" }, ticklabeloverflow: "allow", range: [Math.min(...plot.map((task) => task.t_s[0])), Math.max(...plot.map((task) => task.t_s.at(-1)))] },
     yaxis: { title: { text: "TCP error [mm]" }, ticklabeloverflow: "allow", range: [0, Figures.paddedRange([0], ...plot.map((task) => task.tcp_error_mm))[1]] },
     legend: { orientation: "h", y: -0.25 } };
   return Figures.update("simulation-error", traces, layout, CONFIG);
