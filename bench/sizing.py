@@ -2,7 +2,9 @@
 server's ``POST /api/size`` and ``POST /api/diagrams`` (what the page redraws), repeated and edited.
 
 Everything runs in its own process (the command, the server) and is spoken to as a script would;
-the machine's load average is recorded beside the figures.
+the machine's load average is recorded beside the figures, and its pace: the time a fixed loop of
+pure Python takes, before and after (a shared virtual machine's speed can change by twice between
+runs at the same load average; the pace says which state the figures were measured in).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from servosizer.web.service import read_documents
 def sizing_benchmark(console: Console, requests: int = 20, commands: int = 3) -> dict[str, Any]:
     """Medians (ms) of ``commands`` runs of ``servosizer size`` and of ``requests`` requests to a warm server."""
     load_before = os.getloadavg()
+    pace_before = interpreter_pace_ms()
     console.print(f"servosizer size, {commands} runs …")
     command_s = [_size_command_s() for _ in range(commands)]
     figures: dict[str, Any] = {"size_command_s": statistics.median(command_s), "size_command_runs_s": command_s}
@@ -52,12 +55,18 @@ def sizing_benchmark(console: Console, requests: int = 20, commands: int = 3) ->
             figures[f"{name}_runs_ms"] = times
     figures["load_average_before"] = list(load_before)
     figures["load_average_after"] = list(os.getloadavg())
+    figures["interpreter_pace_ms_before"] = pace_before
+    figures["interpreter_pace_ms_after"] = interpreter_pace_ms()
     console.print(sizing_table(figures, requests, commands))
     return figures
 
 
 def sizing_table(figures: dict[str, Any], requests: int, commands: int) -> Table:
-    table = Table(title=f"sizing latency (medians; load average {figures['load_average_before'][0]:.2f} before)")
+    pace = f"{figures['interpreter_pace_ms_before']:.0f}/{figures['interpreter_pace_ms_after']:.0f} ms"
+    table = Table(
+        title=f"sizing latency (medians; load average {figures['load_average_before'][0]:.2f} before; "
+        f"pace {pace} before/after)"
+    )
     table.add_column("what")
     table.add_column("median", justify="right")
     table.add_row(f"servosizer size, wall from the shell ({commands} runs)", f"{figures['size_command_s']:.2f} s")
@@ -69,6 +78,18 @@ def sizing_table(figures: dict[str, Any], requests: int, commands: int) -> Table
     for key, label in rows:
         table.add_row(f"{label} ({requests})", f"{figures[f'{key}_ms']:.0f} ms")
     return table
+
+
+def interpreter_pace_ms(repeats: int = 7) -> float:
+    """The median time (ms) of a fixed pure-Python loop (2 000 000 additions): the machine's pace."""
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        total = 0
+        for value in range(2_000_000):
+            total += value
+        times.append(1e3 * (time.perf_counter() - start))
+    return statistics.median(times)
 
 
 def _edited(base: dict[str, Any], factor: float) -> dict[str, Any]:

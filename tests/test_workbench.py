@@ -15,6 +15,7 @@ import zipfile
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from servosizer_bench.sizing import interpreter_pace_ms
 
 from servosizer.cli import main
 from servosizer.cli.serve import is_local
@@ -357,6 +358,6 @@ def test_latency_of_an_edit(browser, server):
     pinned = _median_edit_ms(page)
     print(
         f"\nworkbench edit latency, median of 20: automatic selection {automatic:.0f} ms; "
-        f"every axis pinned {pinned:.0f} ms"
+        f"every axis pinned {pinned:.0f} ms (pace {interpreter_pace_ms():.0f} ms after)"
     )
     context.close()

@@ -9,6 +9,7 @@ import statistics
 
 import pytest
 from click.testing import CliRunner
+from servosizer_bench.sizing import interpreter_pace_ms
 
 from servosizer.cli import main
 
@@ -112,5 +113,7 @@ def test_latency_of_a_gain_edit(browser, server):
         field.dispatch_event("change")
         _wait_for_simulation(page, k + 2)
     latencies = page.evaluate("window.workbench.simulationLatencies")
-    print(f"\nsimulation view, median of 20 gain edits: {statistics.median(latencies):.0f} ms")
+    pace = interpreter_pace_ms()
+    median = statistics.median(latencies)
+    print(f"\nsimulation view, median of 20 gain edits: {median:.0f} ms (pace {pace:.0f} ms after)")
     context.close()
