@@ -13,6 +13,14 @@ const Figures = (() => {
     return task.moves[Math.min(task.move_index[n], task.moves.length - 1)];
   }
 
+  // Per sample of a task, what a curve's hover shows beside ω and M: the time, the move, the joints;
+  // made once per task and shared by the six axes' curves.
+  const HOVER = new WeakMap();
+  function hoverData(task) {
+    if (!HOVER.has(task)) HOVER.set(task, task.t_s.map((t, n) => [t, moveName(task, n), ...task.q[n]]));
+    return HOVER.get(task);
+  }
+
   // The most time stamps along one operating curve (every 0.05, 0.1, 0.2, 0.25, 0.5, 1, 2 or 5 s).
   const STAMPS = 8;
 
@@ -42,7 +50,7 @@ const Figures = (() => {
       for (const value of curve.torque_nm) reach = Math.max(reach, Math.abs(value));
       traces.push(on({
         x: curve.speed_rad_s, y: curve.torque_nm, name: curve.task, mode: "lines", line: { color: colour, width: 2 },
-        customdata: task.t_s.map((t, n) => [t, moveName(task, n), ...task.q[n]]),
+        customdata: hoverData(task),
         hovertemplate: `${axis.axis}: t = %{customdata[0]:.3f} s, %{customdata[1]}<br>ω = %{x:.1f} rad/s, M = %{y:.3f} N·m<br>` +
           "s = %{customdata[2]:.4f}, %{customdata[3]:.4f}, %{customdata[4]:.4f} m<br>θ4..6 = %{customdata[5]:.3f}, %{customdata[6]:.3f}, %{customdata[7]:.3f} rad<extra>" + curve.task + "</extra>",
       }));
