@@ -228,6 +228,34 @@ def test_an_edit_drawn_in_place_shows_what_a_fresh_drawing_shows(browser, server
 
 
 @pytest.mark.slow
+def test_two_drawings_asked_at_once_both_finish_and_the_last_is_shown(browser, server):
+    """Figures.update queues a figure's drawings: two asked before the first has ended both settle,
+    in order, and the figure shows the second (two overlapping Plotly.animate never settle)."""
+    context, page, errors = _open(browser, server)
+    page.wait_for_function("window.workbench.frames && document.body.dataset.state === 'ready'", timeout=60_000)
+    settled = page.evaluate(
+        """async () => {
+            const first = structuredClone(window.workbench.last.plot);
+            const second = structuredClone(window.workbench.last.plot);
+            for (const axis of second.axes) for (const c of axis.curves) c.torque_nm = c.torque_nm.map((v) => 0.5 * v);
+            const log = [];
+            const both = Promise.all([
+                Figures.torqueSpeedGrid("torque-speed", first).then(() => log.push("first")),
+                Figures.torqueSpeedGrid("torque-speed", second).then(() => log.push("second")),
+            ]);
+            await Promise.race([both, new Promise((resolve) => setTimeout(resolve, 10000))]);
+            const div = document.getElementById("torque-speed");
+            const curve = div.data.find((trace) => trace.name === second.tasks[0].task);
+            return { log, shown: curve.y, wanted: second.axes[0].curves[0].torque_nm };
+        }"""
+    )
+    assert settled["log"] == ["first", "second"]
+    assert settled["shown"] == settled["wanted"]
+    assert not errors, errors
+    context.close()
+
+
+@pytest.mark.slow
 def test_bad_input_is_named_next_to_its_field(browser, server):
     context, page, errors = _open(browser, server)
     _edit(page, "task.0.move.0.acceleration_m_s2", "-4", state="error")

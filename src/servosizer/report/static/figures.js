@@ -106,21 +106,38 @@ const Figures = (() => {
   // without a redraw of the rest (about half the time of the six subplots' full redraw); otherwise
   // Plotly.react. Returns a promise resolved once drawn.
   function update(id, traces, layout, config) {
+    return queued(id, () => drawn(id, traces, layout, config));
+  }
+
+  // One drawing of a figure at a time, in the order asked: a Plotly.animate whose figure is drawn
+  // again before it ends never settles its promise (seen in chromium), so each drawing of the
+  // figure waits for the one before.
+  function queued(id, draw) {
+    const div = document.getElementById(id);
+    if (!div) return draw();
+    const next = (div.drawing || Promise.resolve()).then(draw, draw);
+    div.drawing = next.catch(() => undefined);
+    return next;
+  }
+
+  function drawn(id, traces, layout, config) {
     const div = document.getElementById(id);
     const shape = outline(traces, layout);
+    const afresh = () => Plotly.react(id, traces, layout, config).then((figure) => {
+      figure.dataset.outline = shape;
+      figure.dataset.drawn = "afresh";
+      return figure;
+    });
     if (div && div.data && div.dataset.outline === shape) {
       const ranges = {};
       for (const [key, value] of Object.entries(layout)) if (/^[xy]axis/.test(key) && value.range) ranges[key] = { range: value.range };
       const frame = { data: traces, traces: traces.map((_, i) => i), layout: ranges };
       div.dataset.drawn = "in place";
       return Plotly.animate(div, frame, { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" })
-        .then(() => Plotly.relayout(div, { shapes: layout.shapes || [] }));
+        .then(() => Plotly.relayout(div, { shapes: layout.shapes || [] }))
+        .catch(afresh); // an update that fails: drawn afresh
     }
-    return Plotly.react(id, traces, layout, config).then((drawn) => {
-      drawn.dataset.outline = shape;
-      drawn.dataset.drawn = "afresh";
-      return drawn;
-    });
+    return afresh();
   }
 
   const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true, ticklabeloverflow: "allow" };
@@ -171,7 +188,7 @@ const Figures = (() => {
 
   // The instant's markers on every subplot of torqueSpeedGrid.
   function instantGrid(div, plot, k, t) {
-    return Plotly.relayout(div, { shapes: plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1))) });
+    return queued(div, () => Plotly.relayout(div, { shapes: plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1))) }));
   }
 
   function marker(axis, tasks, k, t, ref) {
