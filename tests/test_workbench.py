@@ -203,7 +203,8 @@ def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path
 @pytest.mark.slow
 def test_an_edit_drawn_in_place_shows_what_a_fresh_drawing_shows(browser, server):
     """An edit that changes only the numbers updates the diagrams in place (Plotly.animate): the page
-    then shows, pixel for pixel, what the same answer drawn afresh (Plotly.react) shows."""
+    then shows the lines, points, texts, ticks and markers the same answer drawn afresh (Plotly.react)
+    shows, and its pixels but where coincident marks are stacked in another order."""
     context, page, errors = _open(browser, server)
     page.wait_for_function("window.workbench.frames && document.body.dataset.state === 'ready'", timeout=60_000)
     before = screenshot_pixels(page, "#torque-speed")

@@ -176,7 +176,7 @@ const Figures = (() => {
       layout.annotations.push({ text: `<b>${axis.axis}</b>: ${axis.motor || "no passing drive train"}`, xref: `x${ref} domain`, yref: `y${ref} domain`,
         x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
     });
-    if (instant) layout.shapes = plot.axes.map((axis, i) => marker(axis, plot.tasks, instant.k, instant.t, i === 0 ? "" : String(i + 1)));
+    if (instant) layout.shapes = instantShapes(plot, instant.k, instant.t);
     layout.title = { text: "torque-speed diagrams (numbers: time from the start, s; zoom out for the peak envelope)", font: { size: 12 } };
     return update(div, traces, layout, CONFIG);
   }
@@ -188,7 +188,12 @@ const Figures = (() => {
 
   // The instant's markers on every subplot of torqueSpeedGrid.
   function instantGrid(div, plot, k, t) {
-    return queued(div, () => Plotly.relayout(div, { shapes: plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1))) }));
+    return queued(div, () => Plotly.relayout(div, { shapes: instantShapes(plot, k, t) }));
+  }
+
+  // Task k's time t marked on every subplot of torqueSpeedGrid.
+  function instantShapes(plot, k, t) {
+    return plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1)));
   }
 
   function marker(axis, tasks, k, t, ref) {

@@ -29,24 +29,29 @@ export function drawMotion(frames) {
 }
 
 export function showFrame() {
-  if (!state.last || !state.frames) return;
-  const k = Number(document.getElementById("motion-task").value || 0);
-  const frame = state.frames[k];
-  if (!frame) return;
-  const n = Number(document.getElementById("time-slider").value);
-  const t = frame.t_s[n];
+  const instant = sliderInstant();
+  if (!state.last || !instant) return;
+  const { k, n, t, frame } = instant;
   document.getElementById("time-label").textContent = `${frame.task}: t = ${t.toFixed(3)} s`;
   Figures.pose("motion", frame, n);
   Figures.instantGrid("torque-speed", state.last.plot, k, t);
 }
 
-// The slider's instant (task index and time) while the 3D view's frames are those of the task drawn.
-function shownInstant(plot) {
+// The 3D view's instant: the task chosen (k), the slider's frame (n) and its time (t); null before
+// the frames come.
+function sliderInstant() {
   if (!state.frames) return null;
   const k = Number(document.getElementById("motion-task").value || 0);
   const frame = state.frames[k];
-  if (!frame || !plot.tasks[k]) return null;
-  return { k, t: frame.t_s[Number(document.getElementById("time-slider").value)] };
+  if (!frame) return null;
+  const n = Number(document.getElementById("time-slider").value);
+  return { k, n, t: frame.t_s[n], frame };
+}
+
+// The instant's marker for the diagrams of ``plot`` (null if it has no such task).
+function shownInstant(plot) {
+  const instant = sliderInstant();
+  return instant && plot.tasks[instant.k] ? instant : null;
 }
 
 // The rows are the server's (report.rows.selection_rows), as the command line and report.html print them.
