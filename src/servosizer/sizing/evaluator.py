@@ -60,6 +60,8 @@ class Evaluator:
             tuple(c for c in ranked if _motor_own(c)),
         )
         self._transmissions: dict[int, list[Transmission]] = {}
+        # per transmission and task, which catalog motors pass every batched check (as a list: read by index)
+        self._passing: dict[tuple[int, str, int], tuple[Transmission, list[bool]]] = {}
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
         """Every task's response with ``transmission``: computed once per lead or ratio and friction
@@ -117,6 +119,37 @@ class Evaluator:
         else:
             rejected = self._screen(transmission, complete=False).rejects(index)
         return [] if rejected else absent
+
+    def rejected_at_hand(self, motor: Motor, transmission: Transmission) -> bool:
+        """Whether the batched checks on the tasks whose responses are at hand reject the candidate: its
+        :meth:`decision` is then None, and no response needs evaluating to know it."""
+        index = self._motors.index.get(motor.name)
+        if index is None:
+            return False
+        found = self._evaluated.found(self._response_key(transmission))
+        return any(
+            response is not None and not self._passing_list(transmission, task)[index]
+            for task, response in enumerate(found)
+        )
+
+    def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
+        """The candidate :meth:`candidate` gives if the batched checks on the tasks at hand reject it
+        (:mod:`.screening`), else None: it may need a response, or pass them."""
+        index = self._motors.index.get(motor.name)
+        if index is None:
+            return None
+        return self._screen(transmission, complete=False).candidate(motor, transmission, index)
+
+    def _passing_list(self, transmission: Transmission, task: int) -> list[bool]:
+        """:meth:`_batched_passing` of task ``task``'s response with ``transmission``, as a list."""
+        key = (transmission.axis, transmission.name, task)
+        kept = self._passing.get(key)
+        if kept is None or not _same(kept[0], transmission):
+            kept = self._passing[key] = (
+                transmission,
+                self._batched_passing(self.response_on(transmission, task)).tolist(),
+            )
+        return kept[1]
 
     def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:
         """Evaluate the responses of ``needs`` (transmission, task), those of every axis in one call per task."""
@@ -214,7 +247,7 @@ class Evaluator:
         index = self._motors.index.get(motor.name)
         if index is not None:
             for task in self._task_order(transmission):  # another task's response may not be needed
-                if not self._batched_passing(self.response_on(transmission, task))[index]:
+                if not self._passing_list(transmission, task)[index]:
                     return None
         responses = self.responses(transmission)
         contexts = self.contexts(motor, transmission)

@@ -61,19 +61,37 @@ class BatchedScreen:
             first[np.logical_or.reduce([self._failing[check.name] for check in self.groups[position]])] = position
         return first.tolist()
 
+    @cached_property
+    def _failing_lists(self) -> dict[str, list[bool]]:
+        return {name: failing.tolist() for name, failing in self._failing.items()}
+
     def _failed(self, index: int, position: int) -> frozenset[str]:
         """The checks of group ``position`` that motor ``index`` fails on a task at hand."""
-        return frozenset(check.name for check in self.groups[position] if self._failing[check.name][index])
+        failing = self._failing_lists
+        return frozenset(check.name for check in self.groups[position] if failing[check.name][index])
+
+    @cached_property
+    def _rejected(self) -> list[bool]:
+        """Per motor, :meth:`rejects` (made once for every motor); empty where no batch is at hand."""
+        if not self.groups or all(batches is None for batches in self.at_hand):
+            return []
+        count = len(self.groups)
+        if self.complete:
+            return [position < count for position in self._positions]
+        # a task not at hand may fail an earlier group, or more of this one
+        first = [check.name for check in self.groups[0]]
+        every = np.logical_and.reduce([self._failing[name] for name in first]).tolist()
+        return [position == 0 and all_failed for position, all_failed in zip(self._positions, every, strict=True)]
 
     def rejects(self, index: int) -> bool:
         """Whether motor ``index`` is rejected by the batched groups, known from the tasks at hand."""
-        if not self.groups or all(batches is None for batches in self.at_hand):
-            return False
-        position = self._positions[index]
-        if position >= len(self.groups):
-            return False
-        # a task not at hand may fail an earlier group, or more of this one
-        return self.complete or (position == 0 and len(self._failed(index, 0)) == len(self.groups[0]))
+        rejected = self._rejected
+        return bool(rejected) and rejected[index]
+
+    @cached_property
+    def _made(self) -> list[tuple[str, ...]]:
+        """Per group position, the checks made one by one up to it."""
+        return [tuple(check.name for g in self.groups[: position + 1] for check in g) for position in range(len(self.groups))]
 
     def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
         """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
@@ -85,9 +103,7 @@ class BatchedScreen:
         if not self.rejects(index):
             return None
         position = self._positions[index]
-        failed = self._failed(index, position)
-        made = tuple(check.name for g in self.groups[: position + 1] for check in g)
-        checks = ScreenedChecks(self.tasks, made, self._batches, index, failed)
+        checks = ScreenedChecks(self.tasks, self._made[position], self._batches, index, self._failed(index, position))
         return Candidate(Drivetrain(motor, transmission), checks, screened=True)
 
     def _batches(self, task: int) -> Mapping[str, CheckBatch]:

@@ -88,6 +88,13 @@ def axis_steps(evaluator: Evaluator, axis: int, decide: bool) -> Steps:
         count += 1
         if chosen is not None:
             continue
+        if decide and evaluator.rejected_at_hand(motor, transmission):
+            continue  # no response to evaluate, nothing to keep
+        if not decide:
+            screened = evaluator.screened(motor, transmission)
+            if screened is not None:
+                tried.append(screened)
+                continue
         needs = evaluator.missing(motor, transmission, decide)
         if needs:
             yield [(transmission, task) for task in needs]
@@ -113,7 +120,7 @@ def runner_up_steps(evaluator: Evaluator, selection: AxisSelection) -> Steps:
         if motor.name == chosen.motor.name:
             seen = True
             continue
-        if not seen:
+        if not seen or evaluator.rejected_at_hand(motor, transmission):
             continue
         needs = evaluator.missing(motor, transmission, decide=True)
         if needs:
