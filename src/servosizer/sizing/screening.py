@@ -91,7 +91,10 @@ class BatchedScreen:
     @cached_property
     def _made(self) -> list[tuple[str, ...]]:
         """Per group position, the checks made one by one up to it."""
-        return [tuple(check.name for g in self.groups[: position + 1] for check in g) for position in range(len(self.groups))]
+        return [
+            tuple(check.name for g in self.groups[: position + 1] for check in g)
+            for position in range(len(self.groups))
+        ]
 
     def candidate(self, motor: Motor, transmission: Transmission, index: int) -> Candidate | None:
         """Motor ``index``'s candidate on the transmission if the batched groups reject it, else None (it
