@@ -256,6 +256,28 @@ def test_two_drawings_asked_at_once_both_finish_and_the_last_is_shown(browser, s
     context.close()
 
 
+def test_the_pages_answer_in_parts_is_the_apis_and_a_late_error_is_shown(browser, server, client, monkeypatch):
+    """The page puts the answer's parts together into what /api/diagrams answers for the body it sent;
+    an error met after the diagrams (while the runner-ups are looked for) is shown as a refusal."""
+    from servosizer.sizing.selection import Settled, SizingError
+
+    context, page, errors = _open(browser, server)
+    _edit(page, "task.1.move.0.acceleration_m_s2", "2.95")
+    body = page.evaluate("window.workbench.lastBody")
+    assert body["task"]["task"][1]["move"][0]["acceleration_m_s2"] == 2.95
+    assert page.evaluate("window.workbench.last") == client.post("/api/diagrams", json=body).json()
+
+    def refused(self):
+        raise SizingError("the runner-ups cannot be found", field="options")
+
+    monkeypatch.setattr(Settled, "completed", refused)
+    _edit(page, "task.1.move.0.acceleration_m_s2", "2.96", state="error")
+    assert page.locator("#request-error").inner_text() == "the runner-ups cannot be found"
+    assert page.evaluate("window.workbench.lastBody") is None  # nothing sized to simulate
+    assert not errors, errors
+    context.close()
+
+
 @pytest.mark.slow
 def test_bad_input_is_named_next_to_its_field(browser, server):
     context, page, errors = _open(browser, server)

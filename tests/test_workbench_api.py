@@ -3,17 +3,86 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import re
 import threading
 import time
 import tomllib
+import urllib.request
 
 import pytest
 
 from .conftest import ROOT
 
 TASK_TOML = (ROOT / "src/servosizer/data/reference-task.toml").read_text()
+PARTS = "application/x-ndjson"  # the page's answer in parts (Accept header of /api/diagrams)
+
+
+def _edited(defaults, acceleration_m_s2: float) -> dict:
+    task = copy.deepcopy(defaults.task)
+    task["task"][1]["move"][0]["acceleration_m_s2"] = acceleration_m_s2
+    return {"task": task}
+
+
+def _parts(client, body: dict) -> list[dict]:
+    answer = client.post("/api/diagrams", json=body, headers={"Content-Type": "application/json", "Accept": PARTS})
+    assert answer.status_code == 200
+    return [json.loads(line) for line in answer.body.decode().splitlines()]
+
+
+def test_the_diagrams_in_parts_put_together_are_the_diagrams(client, defaults):
+    """The page's answer in parts: the diagrams and checks first, then the summary and the selection
+    table; put together, the JSON answer of /api/diagrams, whether the sizing was kept or not."""
+    for body, parts_first in (({}, False), (_edited(defaults, 2.91), True), (_edited(defaults, 2.92), False)):
+        if parts_first:
+            parts = _parts(client, body)
+            whole = client.post("/api/diagrams", json=body).json()
+        else:
+            whole = client.post("/api/diagrams", json=body).json()
+            parts = _parts(client, body)
+        assert [set(part) for part in parts] == [{"plot"}, {"summary", "selection"}]
+        first, rest = parts
+        assert {"summary": rest["summary"], "plot": {**first["plot"], "selection": rest["selection"]}} == whole
+    assert whole["summary"]["axes"]["M1"]["runner_up"] is not None  # the rest holds the runner-ups
+
+
+def test_the_first_part_is_sent_before_the_runner_ups_are_looked_for(server, defaults, monkeypatch):
+    """The diagrams come while the server looks for the runner-ups: the search waits here until the
+    first part has been read by the client (it would wait in vain if the parts were sent together)."""
+    from servosizer.sizing.selection import Settled
+
+    first_read = threading.Event()
+    waited: list[bool] = []
+    completed = Settled.completed
+
+    def after_the_first_part(self):
+        waited.append(first_read.wait(timeout=30))
+        return completed(self)
+
+    monkeypatch.setattr(Settled, "completed", after_the_first_part)
+    body = json.dumps(_edited(defaults, 2.93)).encode()
+    headers = {"Content-Type": "application/json", "Accept": PARTS}
+    request = urllib.request.Request(server + "api/diagrams", data=body, method="POST", headers=headers)
+    with urllib.request.urlopen(request, timeout=120) as response:
+        first = json.loads(response.readline())
+        first_read.set()
+        rest = json.loads(response.readline())
+    assert set(first) == {"plot"} and set(rest) == {"summary", "selection"}
+    assert waited == [True]
+
+
+def test_an_error_after_the_first_part_is_the_answers_last_line(client, defaults, monkeypatch):
+    """An input error met while the runner-ups are looked for ends the answer, named as every refusal is."""
+    from servosizer.sizing.selection import Settled, SizingError
+
+    def refused(self):
+        raise SizingError("the runner-ups cannot be found", field="options")
+
+    monkeypatch.setattr(Settled, "completed", refused)
+    first, last = _parts(client, _edited(defaults, 2.94))
+    assert set(first) == {"plot"}
+    assert last == {"error": "the runner-ups cannot be found", "location": {"field": "options"}}
 
 
 def test_the_api_is_described_and_coerces_nothing(client):
@@ -55,8 +124,9 @@ def test_the_api_is_described_and_coerces_nothing(client):
     ids=["null", "list", "Infinity", "1e999", "ten", "5001 digits", "nested", "payload 1e300"],
 )
 def test_hostile_bodies_are_refused_by_name_never_500(client, body, status, field, message):
-    for path in ("/api/size", "/api/diagrams"):
-        answer = client.post(path, content=body.encode(), headers={"Content-Type": "application/json"})
+    for path, accept in (("/api/size", "*/*"), ("/api/diagrams", "*/*"), ("/api/diagrams", PARTS)):
+        headers = {"Content-Type": "application/json", "Accept": accept}
+        answer = client.post(path, content=body.encode(), headers=headers)
         assert answer.status_code == status, answer.body[:300]
         assert answer.json()["location"].get("field") == field
         assert re.search(message, answer.json()["error"]), answer.json()["error"]

@@ -19,6 +19,22 @@ class Recent(Generic[V]):
         self._entries: OrderedDict[Hashable, V] = OrderedDict()
         self._lock = threading.Lock()
 
+    def kept(self, key: Hashable) -> V | None:
+        """The value kept by ``key`` (now the most recently used), or None."""
+        with self._lock:
+            if key not in self._entries:
+                return None
+            self._entries.move_to_end(key)
+            return self._entries[key]
+
+    def keep(self, key: Hashable, value: V) -> None:
+        """Keep ``value`` by ``key``, the least recently used dropped beyond ``size``."""
+        with self._lock:
+            self._entries[key] = value
+            self._entries.move_to_end(key)
+            while len(self._entries) > self.size:
+                self._entries.popitem(last=False)
+
     def get(self, key: Hashable, compute: Callable[[], V]) -> tuple[V, bool]:
         """The value kept by ``key``, or ``compute()`` kept; and whether it was kept already."""
         with self._lock:
@@ -26,8 +42,5 @@ class Recent(Generic[V]):
                 self._entries.move_to_end(key)
                 return self._entries[key], True
         value = compute()
-        with self._lock:
-            self._entries[key] = value
-            while len(self._entries) > self.size:
-                self._entries.popitem(last=False)
+        self.keep(key, value)
         return value, False

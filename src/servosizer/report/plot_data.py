@@ -18,7 +18,7 @@ from servosizer.sizing.selection import Sizing
 
 from .rows import selection_rows
 from .skeleton import skeletons
-from .summary import worst_checks
+from .summary import binding_record, worst_checks
 
 #: Points per task and axis drawn (every sample is used by the checks).
 PLOT_POINTS = 800
@@ -65,10 +65,16 @@ def motion_frames(machine: Machine, tasks: list[TaskMotion]) -> list[dict[str, A
 
 
 def plot_data(sizing: Sizing, record: dict[str, Any], histories: bool = True) -> dict[str, Any]:
-    """What the page draws: per task the times, moves and actuator coordinates of the drawn samples
+    """What the page draws: :func:`diagram_data` and the selection table's rows of the summary ``record``."""
+    return {**diagram_data(sizing, histories), "selection": [row.model_dump() for row in selection_rows(record)]}
+
+
+def diagram_data(sizing: Sizing, histories: bool = True) -> dict[str, Any]:
+    """The diagrams' numbers: per task the times, moves and actuator coordinates of the drawn samples
     (decimated to about :data:`PLOT_POINTS`), per axis the chosen motor's envelopes, each task's
     operating curve on those samples (with ``histories``, the motor's limits at each sample's speed too),
-    and the checks table (worst task per check)."""
+    and the checks table (worst task per check). The runner-ups are not read: a settled selection's
+    diagrams are drawn while they are looked for (:func:`~servosizer.sizing.selection.settle_drivetrains`)."""
     kept = [_plot_samples(d.task.t.size) for d in sizing.dynamics]
     tasks = [
         {
@@ -101,7 +107,7 @@ def plot_data(sizing: Sizing, record: dict[str, Any], histories: bool = True) ->
                 }
                 for check in CHECKS
             }
-            entry["binding"] = record["axes"][MOTOR_NAMES[axis]]["binding"]
+            entry["binding"] = binding_record(chosen)
         n = str(axis + 1)
         curves = []
         for d, keep in zip(sizing.dynamics, kept, strict=True):
@@ -124,7 +130,6 @@ def plot_data(sizing: Sizing, record: dict[str, Any], histories: bool = True) ->
         "axes": axes,
         "checks": list(CHECKS),
         **check_labels(),
-        "selection": [row.model_dump() for row in selection_rows(record)],
     }
 
 

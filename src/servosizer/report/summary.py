@@ -121,6 +121,12 @@ def drive_record(drive: DriveParameters) -> dict[str, Any]:
     }
 
 
+def binding_record(chosen: Candidate) -> dict[str, Any]:
+    """The check that decides a drive train: its name, the task and the utilisation."""
+    task, binding = chosen.binding
+    return {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
+
+
 def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
     """One axis of the summary: its drive train and figures, every check on every task, what was rejected."""
     selection = sizing.selections[axis]
@@ -131,11 +137,10 @@ def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
         **axis_figures(sizing.dynamics, axis),
     }
     if chosen is not None:
-        task, binding = chosen.binding
         record["rotor_inertia_kg_m2"] = chosen.motor.rotor_inertia_kg_m2
         record["rated_power_w"] = chosen.motor.rated_power_w
         record["drivetrain"] = drivetrain_record(chosen.drivetrain)
-        record["binding"] = {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
+        record["binding"] = binding_record(chosen)
         worst = worst_checks(chosen)
         record["margins"] = {
             check: _finite(worst[check][1].margin) if worst[check][1].checked else None for check in CHECKS

@@ -12,7 +12,7 @@ no longer changes.
 from __future__ import annotations
 
 from collections.abc import Callable, Generator, Iterator
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -45,6 +45,7 @@ __all__ = [
     "Candidate",
     "Drivetrain",
     "Pin",
+    "Settled",
     "Sizing",
     "SizingError",
     "SizingOptions",
@@ -55,6 +56,7 @@ __all__ = [
     "runner_up_steps",
     "select_axis",
     "select_drivetrains",
+    "settle_drivetrains",
     "study_motors",
 ]
 
@@ -238,6 +240,35 @@ def select_drivetrains(
     parts are chosen around them; an axis pinned whole is fitted from the start. ``cache`` keeps
     the axis responses of the task's stretches for the next sizing (a server's edits).
     """
+    return settle_drivetrains(machine, tasks, catalog, options, on_iteration, base_drive, pinned, cache).completed()
+
+
+@dataclass
+class Settled:
+    """A selection that has settled: the chosen drive trains and the final evaluation with them
+    (:attr:`sizing`, whose selections have no runner-up yet); :meth:`completed` adds the runner-ups."""
+
+    evaluator: Evaluator
+    sizing: Sizing
+
+    def completed(self) -> Sizing:
+        """The sizing with each axis's runner-up (the next passing candidate with a larger motor)."""
+        selections = every_axis(self.evaluator, [runner_up_steps(self.evaluator, s) for s in self.sizing.selections])
+        return replace(self.sizing, selections=selections)
+
+
+def settle_drivetrains(
+    machine: Machine,
+    tasks: list[TaskMotion],
+    catalog: Catalog,
+    options: SizingOptions | None = None,
+    on_iteration: Callable[[int, tuple], None] | None = None,
+    base_drive: DriveParameters | None = None,
+    pinned: dict[int, Pin] | None = None,
+    cache: ResponseCache | None = None,
+) -> Settled:
+    """:func:`select_drivetrains` up to the settled choice and its evaluation, without the runner-ups
+    (a page draws the diagrams while they are looked for)."""
     options = options or SizingOptions()
     pinned = pinned or {}
     _check_pins(machine, catalog, pinned)
@@ -266,11 +297,10 @@ def select_drivetrains(
         if following == drive:  # the choice was made with its own parts: settled
             if decide:  # its candidates tried, kept this time (the responses are the evaluator's already)
                 selections = every_axis(evaluator, [axis_steps(evaluator, axis, False) for axis in range(6)])
-            selections = every_axis(evaluator, [runner_up_steps(evaluator, s) for s in selections])
             evaluator.prefetch(
                 [(s.chosen.drivetrain.transmission, task) for s in selections if s.chosen for task in range(len(tasks))]
             )
-            return _sizing(evaluator, selections, history)
+            return Settled(evaluator, _sizing(evaluator, selections, history))
         if following in drives:
             raise SizingError(
                 f"the selection does not settle: it returns to {_describe(choice)} after {_describe(history[-2])}"

@@ -15,6 +15,7 @@ import io
 import json
 import math
 import zipfile
+from collections.abc import AsyncIterator, Callable
 from dataclasses import dataclass
 from importlib import resources
 from typing import Annotated, Any
@@ -24,7 +25,7 @@ from fastapi import Body, FastAPI, Request
 from fastapi.exception_handlers import http_exception_handler
 from fastapi.exceptions import RequestValidationError
 from fastapi.openapi.utils import get_openapi
-from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
 from pydantic import BaseModel, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
@@ -36,10 +37,12 @@ from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError
 from servosizer.report.bundle import report_files
 from servosizer.report.html import figures_js, plotly_js
-from servosizer.report.plot_data import motion_frames, plot_data
+from servosizer.report.plot_data import diagram_data, motion_frames, plot_data
+from servosizer.report.rows import selection_rows
 from servosizer.report.summary import samples_csv
+from servosizer.runtime import Machine
 from servosizer.sizing.response_cache import ResponseCache
-from servosizer.sizing.selection import Pin, SizingOptions
+from servosizer.sizing.selection import Pin, Sizing, SizingOptions
 
 from ..io.errors import InputError
 from . import service
@@ -215,7 +218,19 @@ def create_app(defaults: service.Documents) -> FastAPI:
             return _error(error)
         if isinstance(result, Response):
             return result
+        if isinstance(result, _Parts):
+            return StreamingResponse(parts(result), media_type=PARTS)
         return _Answer(result)
+
+    async def parts(answer: _Parts) -> AsyncIterator[bytes]:
+        """The parts of an answer, a line each; an input error found after the first is the last line."""
+        yield orjson.dumps(answer.first, option=orjson.OPT_NON_STR_KEYS) + b"\n"
+        try:
+            async with slots:
+                rest = await asyncio.to_thread(answer.rest)
+        except service.INPUT_ERRORS as error:
+            rest = error.record()
+        yield orjson.dumps(rest, option=orjson.OPT_NON_STR_KEYS) + b"\n"
 
     @app.get("/api/health")
     async def health() -> dict[str, str]:
@@ -228,7 +243,9 @@ def create_app(defaults: service.Documents) -> FastAPI:
         return {"model": defaults.model, "task": defaults.task, "catalog": defaults.catalog, "choices": choices}
 
     def endpoint(what: str):
-        async def answer(body: Annotated[SizingRequest | None, Body()] = None) -> Response:
+        async def answer(request: Request, body: Annotated[SizingRequest | None, Body()] = None) -> Response:
+            if what == "diagrams" and PARTS in request.headers.get("accept", ""):
+                return await compute(body, "diagram parts")  # the page's: see _diagram_parts
             return await compute(body, what)
 
         return answer
@@ -297,6 +314,50 @@ class _Memory:
     tasks: SampledTasks  # the tasks sampled for them (an edit samples only the task it edits)
 
 
+#: The media type of an answer sent in parts, one JSON document a line (asked for by the page's
+#: ``Accept`` header on /api/diagrams).
+PARTS = "application/x-ndjson"
+
+
+@dataclass(frozen=True)
+class _Parts:
+    """An answer in two parts: ``first`` computed, ``rest()`` to compute once ``first`` is sent."""
+
+    first: dict[str, Any]
+    rest: Callable[[], dict[str, Any]]
+
+
+def _diagram_parts(
+    body: SizingRequest,
+    documents: service.Documents,
+    options: SizingOptions,
+    pinned: dict[int, Pin],
+    memory: _Memory,
+) -> _Parts:
+    """/api/diagrams in parts: the diagrams and checks of the settled selection first (what the page
+    draws longest), then the summary and the selection table's rows, once the runner-ups are found.
+    Put together they are the answer of /api/diagrams (``plot`` with ``selection``, ``summary``)."""
+    key = body.model_dump_json(exclude={"simulation"})
+    kept = memory.sizings.kept(key)
+    if kept is not None:
+        return _Parts(
+            {"plot": diagram_data(kept.sizing, histories=False)},
+            lambda: _summary_and_rows(kept.sizing, kept.machine, documents),
+        )
+    settled, machine = service.settle(documents, options, pinned, memory.responses, memory.tasks)
+
+    def rest() -> dict[str, Any]:
+        sized = memory.sizings.keep(key, settled.completed(), machine)
+        return _summary_and_rows(sized.sizing, machine, documents)
+
+    return _Parts({"plot": diagram_data(settled.sizing, histories=False)}, rest)
+
+
+def _summary_and_rows(sizing: Sizing, machine: Machine, documents: service.Documents) -> dict[str, Any]:
+    record = service.summary_dict(sizing, machine, documents.sources)
+    return {"summary": record, "selection": [row.model_dump() for row in selection_rows(record)]}
+
+
 def _run(
     what: str,
     body: SizingRequest,
@@ -304,9 +365,11 @@ def _run(
     options: SizingOptions,
     pinned: dict[int, Pin],
     memory: _Memory,
-) -> dict[str, Any] | Response:
+) -> dict[str, Any] | Response | _Parts:
     if what == "frames":  # the tasks alone: no sizing
         return {"frames": service.task_frames(documents, memory.tasks)}
+    if what == "diagram parts":
+        return _diagram_parts(body, documents, options, pinned, memory)
     # The sizing of these documents, options and pins: the last few are kept (a simulation after the
     # diagrams, a gain edit, a download of what is on screen size nothing again).
     key = body.model_dump_json(exclude={"simulation"})

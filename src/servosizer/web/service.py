@@ -24,7 +24,7 @@ from servosizer.runtime.library import load_library
 from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.response_cache import ResponseCache
-from servosizer.sizing.selection import Pin, Sizing, SizingOptions, select_drivetrains
+from servosizer.sizing.selection import Pin, Settled, Sizing, SizingOptions, settle_drivetrains
 
 #: What a bad request raises: answered 422 with the message and its location.
 INPUT_ERRORS = (InputError,)
@@ -80,10 +80,23 @@ def size(
     """The sizing of the documents, as ``servosizer size`` does it (``pinned``: parts fixed per axis;
     ``cache``: the responses of earlier requests, of which the stretches of the task left unedited are used;
     ``tasks_cache``: the tasks sampled for them, of which those left unedited are used)."""
+    settled, machine = settle(documents, options, pinned, cache, tasks_cache)
+    return settled.completed(), machine
+
+
+def settle(
+    documents: Documents,
+    options: SizingOptions | None = None,
+    pinned: dict[int, Pin] | None = None,
+    cache: ResponseCache | None = None,
+    tasks_cache: SampledTasks | None = None,
+) -> tuple[Settled, Machine]:
+    """:func:`size` up to the settled selection and its evaluation: the runner-ups follow from
+    :meth:`Settled.completed` (the page's diagrams are drawn meanwhile)."""
     machine = machine_for(documents.model, documents.sources.model)
     catalog = parse_catalog(documents.catalog, documents.sources.catalog)
     tasks = sampled_tasks(machine, documents, tasks_cache)
-    return select_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache), machine
+    return settle_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache), machine
 
 
 def sampled_tasks(machine: Machine, documents: Documents, cache: SampledTasks | None = None) -> list[TaskMotion]:

@@ -51,8 +51,21 @@ class RecentSizings:
         self._recent: Recent[SizedMachine] = Recent(size)
 
     def get(self, key_text: str, compute: Callable[[], tuple[Sizing, Machine]]) -> SizedMachine:
-        key = hashlib.sha256(key_text.encode()).hexdigest()
-        return self._recent.get(key, lambda: SizedMachine(*compute()))[0]
+        return self._recent.get(_digest(key_text), lambda: SizedMachine(*compute()))[0]
+
+    def kept(self, key_text: str) -> SizedMachine | None:
+        """The sizing of these inputs if it is kept."""
+        return self._recent.kept(_digest(key_text))
+
+    def keep(self, key_text: str, sizing: Sizing, machine: Machine) -> SizedMachine:
+        """Keep the sizing of these inputs (one computed in steps: see the streamed diagrams)."""
+        sized = SizedMachine(sizing, machine)
+        self._recent.keep(_digest(key_text), sized)
+        return sized
+
+
+def _digest(key_text: str) -> str:
+    return hashlib.sha256(key_text.encode()).hexdigest()
 
 
 def simulation_answer(sized: SizedMachine, documents: Documents, settings: SimulationRequest) -> dict[str, Any]:

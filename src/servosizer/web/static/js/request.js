@@ -4,7 +4,7 @@ import { clearErrors, showError } from "./errors.js";
 import { options, pins } from "./pins.js";
 import { cancelIdleSimulation, simulateWhenIdle } from "./simulation.js";
 import { state } from "./state.js";
-import { draw, drawMotion } from "./views.js";
+import { draw, drawDiagrams, drawMotion } from "./views.js";
 
 // -- the request ----------------------------------------------------------------------------------
 export function schedule() {
@@ -23,6 +23,35 @@ export async function post(body, endpoint = "api/diagrams") {
   }
 }
 
+// /api/diagrams in parts (one JSON document a line, as they are computed): ``onPart`` is called with
+// each as it comes; the answer is { ok, status, data } with data the parts put together (an error
+// found after the first part is the answer's data, not ok).
+export async function postParts(body, onPart) {
+  try {
+    const response = await fetch("api/diagrams", { method: "POST", headers: { "Content-Type": "application/json", Accept: "application/x-ndjson" }, body: JSON.stringify(body) });
+    if (!response.ok) return { ok: false, status: response.status, data: await response.json() };
+    const reader = response.body.pipeThrough(new TextDecoderStream()).getReader();
+    const data = {};
+    let buffer = "";
+    for (;;) {
+      const { value, done } = await reader.read();
+      if (done) break;
+      buffer += value;
+      for (let end = buffer.indexOf("\n"); end >= 0; end = buffer.indexOf("\n")) {
+        const part = JSON.parse(buffer.slice(0, end));
+        buffer = buffer.slice(end + 1);
+        if (part.error) return { ok: false, status: 422, data: part };
+        Object.assign(data, part);
+        onPart(part);
+      }
+    }
+    return { ok: true, status: response.status, data: { summary: data.summary, plot: { ...data.plot, selection: data.selection } } };
+  } catch (error) {
+    setStatus(`no answer from the server: ${error}`, "error");
+    return null;
+  }
+}
+
 export function refused(answer) {
   clearErrors();
   showError(answer.data.error ? answer.data : { error: String(answer.status) });
@@ -31,8 +60,10 @@ export function refused(answer) {
 }
 
 // An edit is answered in one step: the sizing of the edited input, the automatic selection of every
-// axis not pinned included, drawn when it comes (a newer edit is asked for once it is). The 3D view's
-// frames depend on the task alone: they are asked for once the answer is drawn and no newer edit waits.
+// axis not pinned included, drawn as its parts come (a newer edit is asked for once it is): the
+// diagrams and checks of the settled selection first, drawn while the server looks for the
+// runner-ups, then the selection table. The 3D view's frames depend on the task alone: they are
+// asked for once the answer is drawn and no newer edit waits.
 export async function run() {
   state.running = true;
   while (state.pending) {
@@ -40,14 +71,18 @@ export async function run() {
     state.pending = null;
     const started = performance.now();
     setStatus("sizing…", "busy");
-    const answer = await post(body);
+    let diagrams = null;
+    const answer = await postParts(body, (part) => {
+      if (part.plot) diagrams = drawDiagrams(part.plot);
+    });
     if (!answer) continue;
     if (!answer.ok) {
       refused(answer);
       state.lastBody = null; // nothing sized to simulate
     } else {
       clearErrors();
-      await draw(answer.data);
+      draw(answer.data);
+      await diagrams;
       await painted();
       const elapsed = performance.now() - started; // from the edit to the answer on screen
       state.latencies.push(elapsed);

@@ -3,15 +3,20 @@ import { element } from "./dom.js";
 import { state } from "./state.js";
 
 // -- drawing --------------------------------------------------------------------------------------
-// The 3D view's pose follows once the new task's frames come (request.drawFrames); the diagrams'
-// marker of the slider's instant is drawn with them.
+// An answer's diagrams and checks (drawDiagrams: its first part), then the rest (draw). The 3D view's
+// pose follows once the new task's frames come (request.drawFrames); the diagrams' marker of the
+// slider's instant is drawn with them.
+export function drawDiagrams(plot) {
+  state.shownPlot = plot; // the diagrams on screen (the slider's marker is drawn on them)
+  const drawn = drawPlots(plot);
+  drawChecks(plot);
+  return drawn; // resolved once the diagrams are drawn
+}
+
 export function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
   drawSelection(data.plot.selection);
-  const drawn = drawPlots(data.plot);
-  drawChecks(data.plot, data.summary);
-  return drawn; // resolved once the diagrams are drawn
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
@@ -30,11 +35,11 @@ export function drawMotion(frames) {
 
 export function showFrame() {
   const instant = sliderInstant();
-  if (!state.last || !instant) return;
+  if (!state.shownPlot || !instant) return;
   const { k, n, t, frame } = instant;
   document.getElementById("time-label").textContent = `${frame.task}: t = ${t.toFixed(3)} s`;
   Figures.pose("motion", frame, n);
-  Figures.instantGrid("torque-speed", state.last.plot, k, t);
+  Figures.instantGrid("torque-speed", state.shownPlot, k, t);
 }
 
 // The 3D view's instant: the task chosen (k), the slider's frame (n) and its time (t); null before
@@ -77,7 +82,7 @@ export function drawPlots(plot) {
   return Figures.torqueSpeedGrid("torque-speed", plot, shownInstant(plot));
 }
 
-export function drawChecks(plot, summary) {
+export function drawChecks(plot) {
   const table = element("table", { id: "checks-table" });
   const head = element("tr");
   head.append(element("th", { class: "text" }, "axis"));
