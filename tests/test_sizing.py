@@ -214,3 +214,26 @@ def test_pinned_parts_are_kept_and_a_whole_pin_settles_at_once(machine, tasks, s
         select_drivetrains(machine, tasks, load_catalog(), pinned={1: Pin(motor="NOPE")})
     with pytest.raises(SizingError, match="M4: 'HIWIN R15-05K4-FSCDIN' is not a transmission"):
         select_drivetrains(machine, tasks, load_catalog(), pinned={3: Pin(transmission="HIWIN R15-05K4-FSCDIN")})
+
+
+@pytest.mark.parametrize("case", ["reference", "efficiency losses", "M6 pinned", "motors alone"])
+def test_a_selection_that_only_decides_completes_to_the_same_sizing(machine, tasks, case):
+    """The page's way (every pass only decides; the candidates tried are found with the runner-ups,
+    while the diagrams are drawn) gives select_drivetrains' sizing: the same summary, number for number,
+    every candidate tried and every runner-up included."""
+    from servosizer.report.summary import Sources, summary_dict
+    from servosizer.sizing.response_cache import ResponseCache
+    from servosizer.sizing.selection import Pin, settle_drivetrains
+
+    catalog = load_catalog(EXAMPLE) if case == "motors alone" else load_catalog()
+    options = SizingOptions(losses="efficiency") if case == "efficiency losses" else SizingOptions()
+    pinned = {5: Pin(motor="SGM7J-04A")} if case == "M6 pinned" else None
+    whole = select_drivetrains(machine, tasks, catalog, options, pinned=pinned)
+    settled = settle_drivetrains(
+        machine, tasks, catalog, options, pinned=pinned, cache=ResponseCache(), keep_tried=False
+    )
+    assert all(s.runner_up is None and s.candidates == (s.chosen,) for s in settled.sizing.selections if s.chosen)
+    completed = settled.completed()
+    sources = Sources("model", "tasks", "catalog")
+    assert summary_dict(completed, machine, sources) == summary_dict(whole, machine, sources)
+    assert [len(s.candidates) for s in completed.selections] == [len(s.candidates) for s in whole.selections]

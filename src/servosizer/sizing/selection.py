@@ -246,15 +246,28 @@ def select_drivetrains(
 @dataclass
 class Settled:
     """A selection that has settled: the chosen drive trains and the final evaluation with them
-    (:attr:`sizing`, whose selections have no runner-up yet); :meth:`completed` adds the runner-ups."""
+    (:attr:`sizing`, whose selections have no runner-up yet, and, unless ``tried_kept``, none of the
+    candidates tried before the chosen one); :meth:`completed` adds what they lack."""
 
     evaluator: Evaluator
     sizing: Sizing
+    tried_kept: bool
 
     def completed(self) -> Sizing:
-        """The sizing with each axis's runner-up (the next passing candidate with a larger motor)."""
-        selections = every_axis(self.evaluator, [runner_up_steps(self.evaluator, s) for s in self.sizing.selections])
+        """The sizing with each axis's candidates tried and its runner-up (the next passing candidate
+        with a larger motor)."""
+        evaluator, selections = self.evaluator, self.sizing.selections
+        if not self.tried_kept:  # the settled pass again, keeping its candidates (its responses are at hand)
+            kept = every_axis(evaluator, [axis_steps(evaluator, axis, False) for axis in range(6)])
+            if [_names(s) for s in kept] != [_names(s) for s in selections]:
+                raise RuntimeError(f"the candidates kept chose {[_names(s) for s in kept]}, the decisions otherwise")
+            selections = kept
+        selections = every_axis(evaluator, [runner_up_steps(evaluator, s) for s in selections])
         return replace(self.sizing, selections=selections)
+
+
+def _names(selection: AxisSelection) -> tuple | None:
+    return selection.chosen.drivetrain.names() if selection.chosen else None
 
 
 def settle_drivetrains(
@@ -266,9 +279,11 @@ def settle_drivetrains(
     base_drive: DriveParameters | None = None,
     pinned: dict[int, Pin] | None = None,
     cache: ResponseCache | None = None,
+    keep_tried: bool = True,
 ) -> Settled:
     """:func:`select_drivetrains` up to the settled choice and its evaluation, without the runner-ups
-    (a page draws the diagrams while they are looked for)."""
+    (a page draws the diagrams while they are looked for); with ``keep_tried`` False, every pass only
+    decides (the candidates that fail are not kept: :meth:`Settled.completed` finds them)."""
     options = options or SizingOptions()
     pinned = pinned or {}
     _check_pins(machine, catalog, pinned)
@@ -282,7 +297,7 @@ def settle_drivetrains(
         # wanted (and only the responses it reads are evaluated). The later ones are expected to
         # settle, and keep every candidate tried. The runner-up (the next larger motor that passes)
         # is looked for once the choice has settled.
-        decide = iteration == 0
+        decide = iteration == 0 or not keep_tried
         lazy = decide or cache is not None  # with a cache, the tasks it holds first (the others when needed)
         evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=lazy, samples=samples)
         selections = every_axis(evaluator, [axis_steps(evaluator, axis, decide) for axis in range(6)])
@@ -295,12 +310,12 @@ def settle_drivetrains(
             if s.chosen is not None:
                 following = s.chosen.drivetrain.transmission.apply(following, s.chosen.motor.rotor_inertia_kg_m2)
         if following == drive:  # the choice was made with its own parts: settled
-            if decide:  # its candidates tried, kept this time (the responses are the evaluator's already)
+            if decide and keep_tried:  # its candidates tried, kept this time (its responses are at hand)
                 selections = every_axis(evaluator, [axis_steps(evaluator, axis, False) for axis in range(6)])
             evaluator.prefetch(
                 [(s.chosen.drivetrain.transmission, task) for s in selections if s.chosen for task in range(len(tasks))]
             )
-            return Settled(evaluator, _sizing(evaluator, selections, history))
+            return Settled(evaluator, _sizing(evaluator, selections, history), tried_kept=keep_tried)
         if following in drives:
             raise SizingError(
                 f"the selection does not settle: it returns to {_describe(choice)} after {_describe(history[-2])}"

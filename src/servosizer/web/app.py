@@ -335,7 +335,8 @@ def _diagram_parts(
     memory: _Memory,
 ) -> _Parts:
     """/api/diagrams in parts: the diagrams and checks of the settled selection first (what the page
-    draws longest), then the summary and the selection table's rows, once the runner-ups are found.
+    draws longest), then the summary and the selection table's rows, once the candidates tried and
+    the runner-ups are found.
     Put together they are the answer of /api/diagrams (``plot`` with ``selection``, ``summary``)."""
     key = body.model_dump_json(exclude={"simulation"})
     kept = memory.sizings.kept(key)
@@ -344,7 +345,8 @@ def _diagram_parts(
             {"plot": diagram_data(kept.sizing, histories=False)},
             lambda: _summary_and_rows(kept.sizing, kept.machine, documents),
         )
-    settled, machine = service.settle(documents, options, pinned, memory.responses, memory.tasks)
+    # the choice only, decided (the candidates that fail it are found with the runner-ups)
+    settled, machine = service.settle(documents, options, pinned, memory.responses, memory.tasks, keep_tried=False)
 
     def rest() -> dict[str, Any]:
         sized = memory.sizings.keep(key, settled.completed(), machine)

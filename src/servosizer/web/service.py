@@ -90,13 +90,16 @@ def settle(
     pinned: dict[int, Pin] | None = None,
     cache: ResponseCache | None = None,
     tasks_cache: SampledTasks | None = None,
+    keep_tried: bool = True,
 ) -> tuple[Settled, Machine]:
-    """:func:`size` up to the settled selection and its evaluation: the runner-ups follow from
-    :meth:`Settled.completed` (the page's diagrams are drawn meanwhile)."""
+    """:func:`size` up to the settled selection and its evaluation: the runner-ups (and, unless
+    ``keep_tried``, the candidates tried) follow from :meth:`Settled.completed` (the page's diagrams
+    are drawn meanwhile)."""
     machine = machine_for(documents.model, documents.sources.model)
     catalog = parse_catalog(documents.catalog, documents.sources.catalog)
     tasks = sampled_tasks(machine, documents, tasks_cache)
-    return settle_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache), machine
+    settled = settle_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache, keep_tried=keep_tried)
+    return settled, machine
 
 
 def sampled_tasks(machine: Machine, documents: Documents, cache: SampledTasks | None = None) -> list[TaskMotion]:
