@@ -129,15 +129,26 @@ const Figures = (() => {
       return figure;
     });
     if (div && div.data && div.dataset.outline === shape) {
-      const ranges = {};
-      for (const [key, value] of Object.entries(layout)) if (/^[xy]axis/.test(key) && value.range) ranges[key] = { range: value.range };
-      const frame = { data: traces, traces: traces.map((_, i) => i), layout: ranges };
+      const frame = { data: traces, traces: traces.map((_, i) => i) };
+      const ranges = changedRanges(div.layout, layout);
+      if (ranges) frame.layout = ranges; // the axes redrawn only if their ranges change (7 ms of 60)
       div.dataset.drawn = "in place";
       return Plotly.animate(div, frame, { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" })
         .then(() => Plotly.relayout(div, { shapes: layout.shapes || [] }))
         .catch(afresh); // an update that fails: drawn afresh
     }
     return afresh();
+  }
+
+  // The axes' ranges of ``layout`` that differ from those of ``shown`` (null: none differ).
+  function changedRanges(shown, layout) {
+    const ranges = {};
+    for (const [key, value] of Object.entries(layout)) {
+      if (!/^[xy]axis/.test(key) || !value.range) continue;
+      const now = shown[key] && shown[key].range;
+      if (!now || now[0] !== value.range[0] || now[1] !== value.range[1]) ranges[key] = { range: value.range };
+    }
+    return Object.keys(ranges).length ? ranges : null;
   }
 
   const SPEED_AXIS = { title: { text: "motor speed ω [rad/s]" }, zeroline: true, ticklabeloverflow: "allow" };
