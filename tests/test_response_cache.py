@@ -13,7 +13,7 @@ import pytest
 from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError, parse_tasks
 from servosizer.motion.task_motion import task_motions
-from servosizer.report.summary import summary_dict
+from servosizer.report.summary import samples_csv, summary_dict
 from servosizer.runtime import DriveParameters
 from servosizer.sizing.demand import evaluate_task
 from servosizer.sizing.evaluated_responses import EvaluatedResponses
@@ -223,3 +223,4 @@ def test_options_and_pins_switched_between_sizings_on_one_cache_answer_as_withou
         cached, machine = service.size(edited, options, pinned, cache, tasks)
         plain, _ = service.size(edited, options, pinned)
         assert summary_dict(cached, machine, edited.sources) == summary_dict(plain, machine, edited.sources), k
+        assert samples_csv(cached) == samples_csv(plain), k  # every sample's torques (the task left unedited's kept)

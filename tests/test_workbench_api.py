@@ -191,11 +191,12 @@ def test_a_request_beyond_the_limits_of_tasks_or_moves_is_refused(client):
 
 @pytest.mark.slow
 def test_a_request_at_the_limits_starves_no_other(client):
-    """While a sizing of about 29 000 samples runs, the health check answers within 100 ms and a small
-    sizing (one short line) within 2 s: they are computed beside it, not behind it."""
+    """While a sizing of about 58 000 samples runs (near the limit of 60 000), the health check answers
+    within 100 ms and a small sizing (one short line) within 2 s: they are computed beside it, not
+    behind it."""
     large = tomllib.loads(TASK_TOML)
     for task in large["task"]:
-        task["rate_hz"] = 4000.0
+        task["rate_hz"] = 8000.0
     small = tomllib.loads((ROOT / "tests/data/short-line.toml").read_text())
     client.post("/api/size", json={"task": small})  # warm
     answers = {}
@@ -203,7 +204,7 @@ def test_a_request_at_the_limits_starves_no_other(client):
         target=lambda: answers.setdefault("large", client.post("/api/size", json={"task": large}))
     )
     worker.start()
-    time.sleep(1.0)  # the large one is sampling and selecting
+    time.sleep(0.5)  # the large one is sampling and selecting (about 1.7 s in all)
     started = time.perf_counter()
     assert client.get("/api/health").status_code == 200
     health_s = time.perf_counter() - started
@@ -215,3 +216,22 @@ def test_a_request_at_the_limits_starves_no_other(client):
     assert answers["large"].status_code == 200
     assert still_running, "the large request ended before the small one: no contention was measured"
     assert health_s < 0.1 and small_s < 2.0, (health_s, small_s)
+
+
+def test_a_default_document_is_parsed_once_and_a_requests_own_each_time(defaults, monkeypatch):
+    """The server's default model and catalog (one object each, read at start) are parsed for the first
+    request only; a request's own document, a new object each time, is parsed each time, even if equal."""
+    from servosizer.web import service
+
+    parsed: list[str] = []
+    parse_catalog = service.parse_catalog
+    monkeypatch.setattr(
+        service, "parse_catalog", lambda data, source: parsed.append(source) or parse_catalog(data, source)
+    )
+    first = service.catalog_for(defaults.catalog, "default")
+    assert service.catalog_for(defaults.catalog, "default") is first
+    own = service.catalog_for(copy.deepcopy(defaults.catalog), "request: catalog")
+    assert own is not first and own.motors == first.motors
+    service.catalog_for(copy.deepcopy(defaults.catalog), "request: catalog")
+    assert service.catalog_for(defaults.catalog, "other label") is not first  # the source is part of it
+    assert parsed == ["default", "request: catalog", "request: catalog", "other label"]

@@ -4,7 +4,9 @@ amplifier and resistor that pass."""
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Iterator, Mapping
+from dataclasses import replace
 from itertools import takewhile
 
 import numpy as np
@@ -13,6 +15,7 @@ from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, Machine
 from .catalog import Catalog
 from .check_result import AxisDemand, CheckResult
+from .demand import TaskDynamics, evaluate_task
 from .drivetrain import Candidate, Drivetrain, Pin, SizingOptions
 from .evaluated_responses import EvaluatedResponses
 from .kinds import CHECKS, completing, report_order, stage_groups, transmission_options
@@ -150,6 +153,31 @@ class Evaluator:
                 self._batched_passing(self.response_on(transmission, task)).tolist(),
             )
         return kept[1]
+
+    def task_dynamics(self, task: int, transmission: np.ndarray, load_inertia_kg_m2: np.ndarray | None) -> TaskDynamics:
+        """:func:`evaluate_task` of task ``task`` on this drive, ``transmission`` the shaft inertias without
+        the rotors (kept in the cache with what it depends on: a task left unedited is evaluated once;
+        its result is shared, never to be changed in place)."""
+        motion, cache = self.tasks[task], self._evaluated.cache
+
+        def compute() -> TaskDynamics:
+            friction = self.options.friction
+            return evaluate_task(self.machine, motion, self.drive, friction, transmission, load_inertia_kg_m2)
+
+        if cache is None or load_inertia_kg_m2 is None:
+            return compute()
+        load = np.ascontiguousarray(load_inertia_kg_m2, dtype=np.float64)
+        key = (
+            "task dynamics",
+            self.machine.identity,
+            self._evaluated.samples(task).digest,
+            self.drive,
+            self.options.friction,
+            np.asarray(transmission, dtype=np.float64).tobytes(),
+            hashlib.blake2b(load.tobytes(), digest_size=16).digest(),
+        )
+        kept: TaskDynamics = cache.value(key, compute, _dynamics_bytes)  # type: ignore[assignment]
+        return replace(kept, task=motion, load_inertia_kg_m2=load_inertia_kg_m2)
 
     def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:
         """Evaluate the responses of ``needs`` (transmission, task), those of every axis in one call per task."""
@@ -418,6 +446,11 @@ def _decision_rank(check: Check) -> tuple:
     transmission's, the motor's own, each by cost; the advisory ones (which never decide) last."""
     kind = 0 if check.batch is not None else 1 if check.family != "motor" else 2
     return (check.advisory, kind, check.cost)
+
+
+def _dynamics_bytes(dynamics: object) -> int:
+    d: TaskDynamics = dynamics  # type: ignore[assignment]
+    return d.result.array.nbytes + d.load_inertia_kg_m2.nbytes + d.held.array.nbytes
 
 
 def _same(a: Transmission, b: Transmission) -> bool:

@@ -127,6 +127,14 @@ class ResponseCache:
         for context, response, size in zip(contexts, responses, sizes, strict=True):
             self._put(("whole", context, task_digest), response, size)
 
+    def value(self, key: tuple, compute: Callable[[], object], size: Callable[[object], int]) -> object:
+        """Any other figure by its key (all it depends on), computed and kept when not held."""
+        found = self._get(("value", *key))
+        if found is None:
+            found = compute()
+            self._put(("value", *key), found, size(found))
+        return found
+
     def _get(self, key: tuple) -> object | None:
         with self._lock:
             entry = self._entries.get(key)

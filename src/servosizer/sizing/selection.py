@@ -19,9 +19,8 @@ import numpy as np
 from ..io.errors import InputError
 from ..model.names import MOTOR_NAMES
 from ..motion.task_motion import TaskMotion
-from ..runtime import DriveParameters, Machine
+from ..runtime import DriveParameters, Machine, Result
 from .catalog import Catalog
-from .demand import evaluate_task
 from .drivetrain import (
     LOSS_MODELS,
     AxisSelection,
@@ -341,12 +340,13 @@ def _sizing(evaluator: Evaluator, selections: list[AxisSelection], history: list
         evaluator.demands(s.chosen.motor, s.chosen.drivetrain.transmission) if s.chosen else None for s in selections
     ]
     dynamics = []
-    for index, task in enumerate(tasks):
+    for index in range(len(tasks)):
         load = None
         if all(d is not None for d in demands):
             load = np.column_stack([d[index].load_inertia_kg_m2 for d in demands])  # type: ignore[index]
-        dynamics.append(evaluate_task(machine, task, drive, options.friction, transmission, load))
-    if options.losses == "efficiency":
+        dynamics.append(evaluator.task_dynamics(index, transmission, load))
+    if options.losses == "efficiency":  # the motor torques with the losses (in a copy: a cache may hold the result)
+        dynamics = [replace(d, result=Result(d.result.array.copy(), d.result.names)) for d in dynamics]
         for k, s in enumerate(selections):
             if s.chosen is None:
                 continue

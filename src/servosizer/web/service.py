@@ -7,8 +7,9 @@ at start). Nothing here reads a path a request names, and nothing is written.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 from servosizer.io.errors import InputError
 from servosizer.io.toml_input import parse_toml, read_toml
@@ -21,11 +22,12 @@ from servosizer.report.plot_data import motion_frames
 from servosizer.report.summary import Sources, summary_dict
 from servosizer.runtime import Machine
 from servosizer.runtime.library import load_library
-from servosizer.sizing.catalog import DEFAULT_CATALOG, CatalogError, parse_catalog
+from servosizer.sizing.catalog import DEFAULT_CATALOG, Catalog, CatalogError, parse_catalog
 from servosizer.sizing.kinds import transmission_options
 from servosizer.sizing.response_cache import ResponseCache
 from servosizer.sizing.selection import Pin, Settled, Sizing, SizingOptions, settle_drivetrains
 
+T = TypeVar("T")
 #: What a bad request raises: answered 422 with the message and its location.
 INPUT_ERRORS = (InputError,)
 #: The most work one request may ask for (the command line's limits are larger: a request at these
@@ -64,10 +66,40 @@ def read_documents(model_path: str | None, task_path: str | None, catalog_path: 
     return Documents(model, task, catalog, Sources(model_source, task_source, catalog_source))
 
 
+class _LastParsed:
+    """Per kind of document, the last one parsed and what it gave, found again by the document object
+    itself: a server's default document is one object, read once at start, in every request that
+    leaves it out (parsed once); a request's own document is a new object each time, parsed anew.
+    Documents are never changed in place."""
+
+    def __init__(self) -> None:
+        self._kept: dict[str, tuple[object, str, Any]] = {}
+
+    def get(self, kind: str, document: dict[str, Any], source: str, parse: Callable[[dict[str, Any], str], T]) -> T:
+        kept = self._kept.get(kind)
+        if kept is not None and kept[0] is document and kept[1] == source:
+            return kept[2]
+        value = parse(document, source)
+        self._kept[kind] = (document, source, value)  # one tuple swapped in: safe between threads
+        return value
+
+
+_PARSED = _LastParsed()
+
+
 def machine_for(model_data: dict[str, Any], source: str) -> Machine:
     """The machine of a model document, on its compiled code (opened once per process by the runtime)."""
-    model = parse_model(model_data, source)
-    return Machine(model, load_library(model))
+
+    def machine(data: dict[str, Any], label: str) -> Machine:
+        model = parse_model(data, label)
+        return Machine(model, load_library(model))
+
+    return _PARSED.get("model", model_data, source, machine)
+
+
+def catalog_for(catalog_data: dict[str, Any], source: str) -> Catalog:
+    """The catalog of a catalog document."""
+    return _PARSED.get("catalog", catalog_data, source, parse_catalog)
 
 
 def size(
@@ -96,7 +128,7 @@ def settle(
     ``keep_tried``, the candidates tried) follow from :meth:`Settled.completed` (the page's diagrams
     are drawn meanwhile)."""
     machine = machine_for(documents.model, documents.sources.model)
-    catalog = parse_catalog(documents.catalog, documents.sources.catalog)
+    catalog = catalog_for(documents.catalog, documents.sources.catalog)
     tasks = sampled_tasks(machine, documents, tasks_cache)
     settled = settle_drivetrains(machine, tasks, catalog, options, pinned=pinned, cache=cache, keep_tried=keep_tried)
     return settled, machine
@@ -127,7 +159,7 @@ def task_frames(documents: Documents, cache: SampledTasks | None = None) -> list
 def choices(documents: Documents) -> dict[str, dict[str, list[str]]]:
     """Per axis, the motors and the transmissions the page may pin (the catalog's, within the model)."""
     machine = machine_for(documents.model, documents.sources.model)
-    catalog = parse_catalog(documents.catalog, documents.sources.catalog)
+    catalog = catalog_for(documents.catalog, documents.sources.catalog)
     return {
         name: {
             "motors": [m.name for m in catalog.motors],
