@@ -44,6 +44,7 @@ class EvaluatedResponses:
         self._wanted: dict[tuple, Request] = {}
         self._per_task: dict[tuple, list[AxisResponse | None]] = {}  # None: not yet
         self._samples = samples  # per task, made when first evaluated (shared by the passes of a selection)
+        self.generation = 0  # how many times responses were evaluated (what is at hand changes with it)
 
     def found(self, key: tuple) -> list[AxisResponse | None]:
         """The responses of ``key`` per task, None where not evaluated yet."""
@@ -80,6 +81,7 @@ class EvaluatedResponses:
         )
         for key, response in zip(keys, made, strict=True):
             self._per_task[key][task] = response
+        self.generation += 1
 
     def samples(self, task: int) -> TaskSamples:
         if task not in self._samples:
@@ -89,6 +91,7 @@ class EvaluatedResponses:
     def _start(self) -> None:
         self._wanted = self._requests()
         self._per_task = {key: [None] * len(self.tasks) for key in self._wanted}
+        self.generation += 1
         held: list[list[AxisResponse | None]] = []
         if self.lazy and self.cache is not None:
             requests = list(self._wanted.values())

@@ -65,6 +65,7 @@ class Evaluator:
         self._transmissions: dict[int, list[Transmission]] = {}
         # per transmission and task, which catalog motors pass every batched check (as a list: read by index)
         self._passing: dict[tuple[int, str, int], tuple[Transmission, list[bool]]] = {}
+        self._hand: dict[int, tuple[Transmission, int, list[list[bool]]]] = {}  # by id(): see _passing_at_hand
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
         """Every task's response with ``transmission``: computed once per lead or ratio and friction
@@ -129,11 +130,20 @@ class Evaluator:
         index = self._motors.index.get(motor.name)
         if index is None:
             return False
-        found = self._evaluated.found(self._response_key(transmission))
-        return any(
-            response is not None and not self._passing_list(transmission, task)[index]
-            for task, response in enumerate(found)
-        )
+        return any(not passing[index] for passing in self._passing_at_hand(transmission))
+
+    def _passing_at_hand(self, transmission: Transmission) -> list[list[bool]]:
+        """:meth:`_passing_list` of each task whose response with ``transmission`` is at hand, in task
+        order (kept until responses are evaluated again)."""
+        generation = self._evaluated.generation
+        kept = self._hand.get(id(transmission))
+        if kept is None or kept[0] is not transmission or kept[1] != generation:
+            found = self._evaluated.found(self._response_key(transmission))
+            masks = [
+                self._passing_list(transmission, task) for task, response in enumerate(found) if response is not None
+            ]
+            kept = self._hand[id(transmission)] = (transmission, self._evaluated.generation, masks)
+        return kept[2]
 
     def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
         """The candidate :meth:`candidate` gives if the batched checks on the tasks at hand reject it

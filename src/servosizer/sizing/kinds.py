@@ -98,11 +98,18 @@ def transmission_kind(axis: int) -> type[TransmissionPart]:
 
 def transmission_options(model: Model, catalog: Catalog, axis: int) -> list[Transmission]:
     """The catalog's parts the model allows on ``axis``, fitted; the model's own drive if the catalog
-    has no part of that kind."""
-    parts = catalog.family(transmission_kind(axis).family)
-    if not parts:
-        return [model_transmission(model, axis)]
-    return [part.fit(model, axis) for part in parts if part.allowed(model)]
+    has no part of that kind (kept with the catalog for the last model they were fitted to: both are
+    immutable, and a server sizes one model again and again)."""
+    fitted = catalog.__dict__.setdefault("_fitted", {})
+    kept = fitted.get(axis)
+    if kept is None or kept[0] is not model:
+        parts = catalog.family(transmission_kind(axis).family)
+        if not parts:
+            options = (model_transmission(model, axis),)
+        else:
+            options = tuple(part.fit(model, axis) for part in parts if part.allowed(model))
+        kept = fitted[axis] = (model, options)
+    return list(kept[1])
 
 
 def report_order(names: dict[str, object]) -> dict[str, object]:
