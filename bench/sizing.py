@@ -1,5 +1,6 @@
 """The sizing's latencies, as a user meets them: ``servosizer size`` from the shell, and a warm
-server's ``POST /api/size`` and ``POST /api/diagrams`` (what the page redraws), repeated and edited.
+server's ``POST /api/size`` and ``POST /api/diagrams`` (what the page redraws: as one answer, and in
+the parts the page reads), repeated and edited.
 
 Everything runs in its own process (the command, the server) and is spoken to as a script would;
 the machine's load average is recorded beside the figures, and its pace: the time a fixed loop of
@@ -53,6 +54,16 @@ def sizing_benchmark(console: Console, requests: int = 20, commands: int = 3) ->
                 times.append(1e3 * (time.perf_counter() - start))
             figures[f"{name}_ms"] = statistics.median(times)
             figures[f"{name}_runs_ms"] = times
+        # the page's way: /api/diagrams in parts, the first (its diagrams) drawn while the rest is computed
+        firsts, wholes = [], []
+        for k in range(requests):
+            first_ms, whole_ms = _post_parts(url, _edited(base, 1.15 + 0.005 * k))
+            firsts.append(first_ms)
+            wholes.append(whole_ms)
+        figures["api_diagram_parts_first_ms"] = statistics.median(firsts)
+        figures["api_diagram_parts_first_runs_ms"] = firsts
+        figures["api_diagram_parts_ms"] = statistics.median(wholes)
+        figures["api_diagram_parts_runs_ms"] = wholes
     figures["load_average_before"] = list(load_before)
     figures["load_average_after"] = list(os.getloadavg())
     figures["interpreter_pace_ms_before"] = pace_before
@@ -77,6 +88,10 @@ def sizing_table(figures: dict[str, Any], requests: int, commands: int) -> Table
     )
     for key, label in rows:
         table.add_row(f"{label} ({requests})", f"{figures[f'{key}_ms']:.0f} ms")
+    table.add_row(
+        f"POST /api/diagrams in parts (the page's), edited: the diagrams / the whole ({requests})",
+        f"{figures['api_diagram_parts_first_ms']:.0f} / {figures['api_diagram_parts_ms']:.0f} ms",
+    )
     return table
 
 
@@ -143,3 +158,16 @@ def _post(url: str, path: str, body: dict[str, Any]) -> dict[str, Any]:
     )
     with urllib.request.urlopen(request, timeout=120) as response:
         return json.loads(response.read())
+
+
+def _post_parts(url: str, body: dict[str, Any]) -> tuple[float, float]:
+    """/api/diagrams in parts (as the page asks for it): ms to the first part read, and to the last."""
+    headers = {"Content-Type": "application/json", "Accept": "application/x-ndjson"}
+    data = json.dumps(body).encode()
+    request = urllib.request.Request(url + "api/diagrams", data=data, method="POST", headers=headers)
+    start = time.perf_counter()
+    with urllib.request.urlopen(request, timeout=120) as response:
+        json.loads(response.readline())
+        first = time.perf_counter()
+        json.loads(response.readline())
+        return 1e3 * (first - start), 1e3 * (time.perf_counter() - start)
