@@ -294,8 +294,9 @@ def settle_drivetrains(
     for iteration in range(options.max_iterations):
         # The first pass is on the starting drive, rarely the chosen parts' own: only its choice is
         # wanted (and only the responses it reads are evaluated). The later ones are expected to
-        # settle, and keep every candidate tried. The runner-up (the next larger motor that passes)
-        # is looked for once the choice has settled.
+        # settle, and keep every candidate tried (with keep_tried False, they only decide too: the
+        # settled pass's candidates are found by Settled.completed). The runner-up (the next larger
+        # motor that passes) is looked for once the choice has settled, by Settled.completed.
         decide = iteration == 0 or not keep_tried
         lazy = decide or cache is not None  # with a cache, the tasks it holds first (the others when needed)
         evaluator = Evaluator(machine, tasks, catalog, options, drive, pinned, cache, lazy=lazy, samples=samples)

@@ -13,7 +13,7 @@ export function schedule() {
   if (!state.running) run();
 }
 
-export async function post(body, endpoint = "api/diagrams") {
+export async function post(body, endpoint) {
   try {
     const response = await fetch(endpoint, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
     return { ok: response.ok, status: response.status, data: await response.json() };
@@ -45,6 +45,7 @@ export async function postParts(body, onPart) {
         onPart(part);
       }
     }
+    if (!data.plot || !data.summary) throw new Error("the answer ended before its last part");
     return { ok: true, status: response.status, data: { summary: data.summary, plot: { ...data.plot, selection: data.selection } } };
   } catch (error) {
     setStatus(`no answer from the server: ${error}`, "error");
