@@ -56,6 +56,27 @@ def test_stretches_run_from_rest_to_rest():
     assert stretches(np.ones((3, 6))) == [(0, 3)]
 
 
+def test_an_edit_of_one_move_leaves_the_others_samples_to_the_bit(documents):
+    """Whatever the edited move's sample count (the compiled kernels' vector lanes and scalar tail round
+    a sample's last bit differently), its end pose is the same bits, and so is every sample of the
+    moves after it: their stretches are found in the cache again."""
+    machine = service.machine_for(documents.model, documents.sources.model)
+    tasks = [service.sampled_tasks(machine, documents)[1]]
+    for k in range(12):
+        task = copy.deepcopy(documents.task)
+        task["task"][1]["move"][0]["acceleration_m_s2"] = round(3.0 + 0.051 * k, 6)
+        edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
+        tasks.append(service.sampled_tasks(machine, edited)[1])
+    reference = tasks[0]
+    assert len({task.segments[0].stop % 8 for task in tasks}) == 8  # the edited move's length: every place in 8 lanes
+    for task in tasks[1:]:
+        for before, after in zip(reference.segments[1:], task.segments[1:], strict=True):
+            for name in ("q", "qd", "qdd"):
+                a = getattr(reference, name)[before.first : before.stop]
+                b = getattr(task, name)[after.first : after.stop]
+                assert np.array_equal(a, b), (after.label, name, np.abs(a - b).max())
+
+
 def test_a_cache_gives_the_same_sizing_and_evaluates_only_the_edited_move(documents):
     plain = _summary(documents)
     cache = ResponseCache()

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..io.errors import InputError
 from ..model.names import Q_NAMES
-from ..runtime import Machine
+from ..runtime import Machine, Result
 from .profiles import Profile, sample_times, synchronized_profile
 
 
@@ -55,6 +55,8 @@ class LinearMove:
         direction = (end - start) / length if length > 0 else np.zeros(3)
         pose = np.empty((t.size, 12))
         pose[:, :3] = start + s[:, None] * direction
+        pose[-1, :3] = end  # the target itself, not start + length x direction: the next move starts from the same
+        # pose, to the last bit, whatever this move's profile (a task edited in one move keeps the others' samples)
         pose[:, 3:] = np.asarray(self.rotation, dtype=float).reshape(9)
         twist = np.zeros((t.size, 6))
         twist[:, :3] = sd[:, None] * direction
@@ -62,18 +64,30 @@ class LinearMove:
         rate[:, :3] = sdd[:, None] * direction
         return t, pose, twist, rate
 
-    def actuator_motion(self, machine: Machine, rate_hz: float, check_ranges: bool = True) -> ActuatorMotion:
+    def actuator_motion(
+        self, machine: Machine, rate_hz: float, check_ranges: bool = True, previous_q: np.ndarray | None = None
+    ) -> ActuatorMotion:
+        """The move in actuator coordinates; ``previous_q``: where the last move ended, theta4 and theta6
+        then shifted by whole turns to start there (see :func:`unwrap_wrist`)."""
         t, pose, twist, rate = self.tcp_samples(rate_hz)
         result = machine.inverse_kinematics_motion(pose, twist, rate, check_ranges=check_ranges)
-        q = result.vector("q_", Q_NAMES)
-        unwrap_wrist(q)
-        return ActuatorMotion(t, q, result.vector("qd_", Q_NAMES), result.vector("qdd_", Q_NAMES))
+        end = machine.inverse_kinematics_motion(pose[-1:], twist[-1:], rate[-1:], check_ranges=False)
+        q, qd, qdd = _with_end(result, end)
+        unwrap_wrist(q, previous_q)
+        return ActuatorMotion(t, q, qd, qdd)
 
 
-def unwrap_wrist(q: np.ndarray) -> None:
-    """Make theta4 and theta6 continuous along a motion (the IK returns them in (-pi, pi])."""
+def unwrap_wrist(q: np.ndarray, previous_q: np.ndarray | None = None) -> None:
+    """Make theta4 and theta6 continuous along a motion (the IK returns them in (-pi, pi]) and, with
+    ``previous_q``, start at its turn. Each sample is shifted by a whole number of turns added once: a
+    sample's value then depends on its own pose alone (np.unwrap's running sum of corrections, or a
+    second shift, rounds differently with the path before it), so a move starts from the same bits
+    whatever the profile of the one before."""
     for k in (3, 5):
-        q[:, k] = np.unwrap(q[:, k])
+        turns = np.round((np.unwrap(q[:, k]) - q[:, k]) / (2.0 * np.pi))
+        if previous_q is not None:
+            turns += round((previous_q[k] - (q[0, k] + 2.0 * np.pi * turns[0])) / (2.0 * np.pi))
+        q[:, k] += 2.0 * np.pi * turns
 
 
 @dataclass(frozen=True)
@@ -108,15 +122,29 @@ class PointToPointMove:
         t = sample_times(profile.duration, rate_hz)
         s, sd, sdd = profile.evaluate(t)
         x = start + s[:, None] * delta
+        x[-1] = end  # the target itself (see LinearMove.tcp_samples)
         xd = sd[:, None] * delta
         xdd = sdd[:, None] * delta
         if self.space == "actuator":
             machine.direct_kinematics(x, check_ranges=check_ranges)
             return ActuatorMotion(t, x, xd, xdd)
         result = machine.joint_to_actuator_motion(x, xd, xdd, check_ranges=check_ranges)
-        return ActuatorMotion(
-            t, result.vector("q_", Q_NAMES), result.vector("qd_", Q_NAMES), result.vector("qdd_", Q_NAMES)
-        )
+        end = machine.joint_to_actuator_motion(x[-1:], xd[-1:], xdd[-1:], check_ranges=False)
+        return ActuatorMotion(t, *_with_end(result, end))
+
+
+def _with_end(result: Result, end: Result) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, qd, qdd of ``result`` with its last sample as ``end`` (that sample evaluated on its own): the
+    compiled kernels' vector and scalar paths round a sample's last bit differently, so the batch's last
+    sample would depend on the move's sample count; evaluated alone, a move's end is the same bits
+    whatever its profile, and so is every sample of the next move (an edit of one move then leaves the
+    others' samples, and their responses in a server's cache, as they were)."""
+    out = []
+    for prefix in ("q_", "qd_", "qdd_"):
+        values = result.vector(prefix, Q_NAMES)
+        values[-1] = end.vector(prefix, Q_NAMES)[0]
+        out.append(values)
+    return out[0], out[1], out[2]
 
 
 #: The tool pointing down: F6 axes = Ry(90 deg) in world axes.

@@ -5,7 +5,6 @@ Errors name the file, the task, the move and the time at which it fails.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -320,16 +319,15 @@ def _execute(
     if isinstance(planned, ActuatorMotion):  # a sampled move, taken as given
         machine.direct_kinematics(planned.q, check_ranges=check_ranges)  # reach and ranges, naming the sample
         return planned
-    motion = planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges)
-    if isinstance(planned, LinearMove):
-        _continue_wrist(motion.q, q)
-    return motion
+    if isinstance(planned, LinearMove):  # theta4, theta6 at the turn the last move ended in
+        motion = planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges, previous_q=q)
+        _check_continues(motion.q, q)
+        return motion
+    return planned.actuator_motion(machine, rate_hz, check_ranges=check_ranges)
 
 
-def _continue_wrist(q: np.ndarray, previous: np.ndarray) -> None:
-    """Shift theta4, theta6 by whole turns so a linear move starts where the last move ended."""
-    for k in (3, 5):
-        q[:, k] += 2.0 * math.pi * round((previous[k] - q[0, k]) / (2.0 * math.pi))
+def _check_continues(q: np.ndarray, previous: np.ndarray) -> None:
+    """Refuse a linear move whose inverse kinematics starts away from where the last move ended."""
     gap = np.abs(q[0] - previous)
     if gap.max() > 1e-6:
         k = int(np.argmax(gap))
