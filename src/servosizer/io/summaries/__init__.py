@@ -34,8 +34,20 @@ def _plain(value: Any) -> Any:
     raise TypeError(f"a summary holds a {type(value).__name__}, which JSON cannot hold")
 
 
+#: The summaries whose every field is typed (no free-form ``dict[str, Any]``): validated as they are
+#: built, every number finite (Record: ``allow_inf_nan=False``), so pydantic's JSON mode dumps them as
+#: they are (a test keeps the list true).
+TYPED_SUMMARIES: tuple[type[BaseModel], ...] = (SizingSummary,)
+
+
 def summary_record(summary: BaseModel) -> dict[str, Any]:
-    """The summary as plain JSON data: the keys that were set (a key absent by design stays absent)."""
+    """The summary as plain JSON data: the keys that were set (a key absent by design stays absent).
+
+    A typed summary is dumped by pydantic's JSON mode (a quarter of the time); one with free-form
+    fields goes through the standard encoder, which refuses a NaN in them and holds numpy values.
+    """
+    if type(summary) in TYPED_SUMMARIES:
+        return summary.model_dump(mode="json", exclude_unset=True)
     return json.loads(json.dumps(summary.model_dump(exclude_unset=True), allow_nan=False, default=_plain))
 
 
@@ -52,6 +64,7 @@ def schema_text(model: type[BaseModel]) -> str:
 
 __all__ = [
     "SCHEMAS",
+    "TYPED_SUMMARIES",
     "AxisRecord",
     "BatchSummary",
     "CheckRecord",
