@@ -103,6 +103,7 @@ def test_the_api_is_described_and_coerces_nothing(client):
         "simulation",
     }
     assert "/api/simulate" in document["paths"] and "SimulationRequest" in schemas
+    assert set(document["paths"]["/api/diagrams"]["post"]["responses"]["200"]["content"]) == {"application/json", PARTS}
     refused = client.post("/api/size", json={"options": {"inertia_ratio_max": True}})
     assert refused.status_code == 400 and refused.json()["location"]["field"] == "options.inertia_ratio_max"
     unknown = client.post("/api/size", json={"pinned": {"M7": {}}})

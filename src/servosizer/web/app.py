@@ -93,6 +93,14 @@ def _schema_ref(name: str) -> dict[str, str]:
 def _documented(what: str) -> dict[str, Any]:
     """A computing endpoint's answers, for /openapi.json (its body is the :class:`SizingRequest` parameter)."""
     answer = {"application/json": {"schema": _schema_ref("SizingSummary")}} if what == "summary" else {}
+    if what == "diagrams":  # asked for with Accept: application/x-ndjson, the answer in parts
+        answer = {
+            "application/json": {"schema": {"type": "object", "required": ["summary", "plot"]}},
+            PARTS: {
+                "schema": {"type": "string"},
+                "example": '{"plot": {...}}\n{"summary": {...}, "selection": [...]}\n',
+            },
+        }
     error = {"application/json": {"schema": _schema_ref("ErrorAnswer")}}
     return {
         "responses": {
