@@ -5,7 +5,9 @@ The one place an :class:`AxisDemand` is assembled from the compiled dynamics' co
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -13,6 +15,9 @@ from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, DynamicsOptions, Friction, Machine, Result
 from .catalog import Motor
 from .check_result import AxisDemand, rms
+
+if TYPE_CHECKING:
+    from .response_cache import ResponseCache
 
 
 def axis_demand(
@@ -128,6 +133,44 @@ def evaluate_task(
         task.q[ends], zero, zero, options.with_(payload_kg=task.payload_kg[ends], motion=False), check_ranges=False
     )
     return TaskDynamics(task, result, load, held)
+
+
+def kept_task_dynamics(
+    cache: ResponseCache,
+    machine: Machine,
+    task: TaskMotion,
+    task_digest: bytes,
+    drive: DriveParameters,
+    friction: Friction,
+    transmission: np.ndarray,
+    load_inertia_kg_m2: np.ndarray | None,
+) -> TaskDynamics:
+    """:func:`evaluate_task`, kept in ``cache`` by all it depends on (the task's samples by ``task_digest``,
+    the drive, friction, transmission and load inertias): a task left unedited is evaluated once. The
+    result is shared with the cache, never to be changed in place."""
+
+    def compute() -> TaskDynamics:
+        return evaluate_task(machine, task, drive, friction, transmission, load_inertia_kg_m2)
+
+    if load_inertia_kg_m2 is None:
+        return compute()
+    load = np.ascontiguousarray(load_inertia_kg_m2, dtype=np.float64)
+    key = (
+        "task dynamics",
+        machine.identity,
+        task_digest,
+        drive,
+        friction,
+        np.asarray(transmission, dtype=np.float64).tobytes(),
+        hashlib.blake2b(load.tobytes(), digest_size=16).digest(),
+    )
+    kept: TaskDynamics = cache.value(key, compute, _dynamics_bytes)  # type: ignore[assignment]
+    return replace(kept, task=task, load_inertia_kg_m2=load_inertia_kg_m2)
+
+
+def _dynamics_bytes(dynamics: object) -> int:
+    d: TaskDynamics = dynamics  # type: ignore[assignment]
+    return d.result.array.nbytes + d.load_inertia_kg_m2.nbytes + d.held.array.nbytes
 
 
 def axis_figures(dynamics: list[TaskDynamics], axis: int) -> dict[str, float]:

@@ -4,27 +4,27 @@ amplifier and resistor that pass."""
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Iterator, Mapping
-from dataclasses import replace
 from itertools import takewhile
 
 import numpy as np
 
 from ..motion.task_motion import TaskMotion
 from ..runtime import DriveParameters, Machine
+from .batched_masks import BatchedMasks
 from .catalog import Catalog
 from .check_result import AxisDemand, CheckResult
-from .demand import TaskDynamics, evaluate_task
+from .completing_search import first_completion
+from .demand import TaskDynamics, evaluate_task, kept_task_dynamics
 from .drivetrain import Candidate, Drivetrain, Pin, SizingOptions
 from .evaluated_responses import EvaluatedResponses
-from .kinds import CHECKS, completing, report_order, stage_groups, transmission_options
+from .kinds import report_order, stage_groups, transmission_options
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext
 from .response import AxisResponse, response_key
 from .response_cache import ResponseCache, TaskSamples
-from .screening import BatchedScreen
+from .screening import BatchedScreen, Screens
 from .transmission import Transmission
 
 
@@ -55,7 +55,15 @@ class Evaluator:
         mechanical = [check for group in self._mechanical_groups for check in group]
         self._batched = [check for check in mechanical if check.batch is not None]
         self._leading = tuple(takewhile(lambda g: all(c.batch is not None for c in g), self._mechanical_groups))
-        self._screens: dict[tuple[int, str], tuple[Transmission, BatchedScreen]] = {}
+        leading = [check for group in self._leading for check in group]
+        self._screens = Screens(
+            self._leading,
+            tuple(t.name for t in tasks),
+            lambda transmission, task: {
+                check.name: self._batch(check, self.response_on(transmission, task)) for check in leading
+            },
+            self._at_hand,
+        )
         self._keys: dict[tuple[int, str], tuple[Transmission, tuple]] = {}
         ranked = sorted(mechanical, key=_decision_rank)  # (before the completing parts, after them)
         self._deciding = (
@@ -63,9 +71,11 @@ class Evaluator:
             tuple(c for c in ranked if _motor_own(c)),
         )
         self._transmissions: dict[int, list[Transmission]] = {}
-        # per transmission and task, which catalog motors pass every batched check (as a list: read by index)
-        self._passing: dict[tuple[int, str, int], tuple[Transmission, list[bool]]] = {}
-        self._hand: dict[int, tuple[Transmission, int, list[list[bool]]]] = {}  # by id(): see _passing_at_hand
+        self._masks = BatchedMasks(
+            lambda transmission, task: self._batched_passing(self.response_on(transmission, task)),
+            lambda transmission: [r is not None for r in self._evaluated.found(self._response_key(transmission))],
+            lambda: self._evaluated.generation,
+        )
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
         """Every task's response with ``transmission``: computed once per lead or ratio and friction
@@ -118,8 +128,7 @@ class Evaluator:
         if not absent or index is None:
             return absent
         if decide:
-            hand = self._at_hand(transmission)
-            rejected = any(not self._batched_passing(self.response_on(transmission, k))[index] for k in hand)
+            rejected = self._masks.rejects_at_hand(transmission, index)
         else:
             rejected = self._screen(transmission, complete=False).rejects(index)
         return [] if rejected else absent
@@ -128,22 +137,7 @@ class Evaluator:
         """Whether the batched checks on the tasks whose responses are at hand reject the candidate: its
         :meth:`decision` is then None, and no response needs evaluating to know it."""
         index = self._motors.index.get(motor.name)
-        if index is None:
-            return False
-        return any(not passing[index] for passing in self._passing_at_hand(transmission))
-
-    def _passing_at_hand(self, transmission: Transmission) -> list[list[bool]]:
-        """:meth:`_passing_list` of each task whose response with ``transmission`` is at hand, in task
-        order (kept until responses are evaluated again)."""
-        generation = self._evaluated.generation
-        kept = self._hand.get(id(transmission))
-        if kept is None or kept[0] is not transmission or kept[1] != generation:
-            found = self._evaluated.found(self._response_key(transmission))
-            masks = [
-                self._passing_list(transmission, task) for task, response in enumerate(found) if response is not None
-            ]
-            kept = self._hand[id(transmission)] = (transmission, self._evaluated.generation, masks)
-        return kept[2]
+        return index is not None and self._masks.rejects_at_hand(transmission, index)
 
     def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
         """The candidate :meth:`candidate` gives if the batched checks on the tasks at hand reject it
@@ -153,41 +147,16 @@ class Evaluator:
             return None
         return self._screen(transmission, complete=False).candidate(motor, transmission, index)
 
-    def _passing_list(self, transmission: Transmission, task: int) -> list[bool]:
-        """:meth:`_batched_passing` of task ``task``'s response with ``transmission``, as a list."""
-        key = (transmission.axis, transmission.name, task)
-        kept = self._passing.get(key)
-        if kept is None or not _same(kept[0], transmission):
-            kept = self._passing[key] = (
-                transmission,
-                self._batched_passing(self.response_on(transmission, task)).tolist(),
-            )
-        return kept[1]
-
     def task_dynamics(self, task: int, transmission: np.ndarray, load_inertia_kg_m2: np.ndarray | None) -> TaskDynamics:
-        """:func:`evaluate_task` of task ``task`` on this drive, ``transmission`` the shaft inertias without
-        the rotors (kept in the cache with what it depends on: a task left unedited is evaluated once;
-        its result is shared, never to be changed in place)."""
-        motion, cache = self.tasks[task], self._evaluated.cache
-
-        def compute() -> TaskDynamics:
-            friction = self.options.friction
-            return evaluate_task(self.machine, motion, self.drive, friction, transmission, load_inertia_kg_m2)
-
-        if cache is None or load_inertia_kg_m2 is None:
-            return compute()
-        load = np.ascontiguousarray(load_inertia_kg_m2, dtype=np.float64)
-        key = (
-            "task dynamics",
-            self.machine.identity,
-            self._evaluated.samples(task).digest,
-            self.drive,
-            self.options.friction,
-            np.asarray(transmission, dtype=np.float64).tobytes(),
-            hashlib.blake2b(load.tobytes(), digest_size=16).digest(),
+        """:func:`evaluate_task` of task ``task`` on this drive (``transmission``: the shaft inertias
+        without the rotors), kept in the cache (:func:`kept_task_dynamics`)."""
+        friction, cache = self.options.friction, self._evaluated.cache
+        if cache is None:
+            return evaluate_task(self.machine, self.tasks[task], self.drive, friction, transmission, load_inertia_kg_m2)
+        digest = self._evaluated.samples(task).digest
+        return kept_task_dynamics(
+            cache, self.machine, self.tasks[task], digest, self.drive, friction, transmission, load_inertia_kg_m2
         )
-        kept: TaskDynamics = cache.value(key, compute, _dynamics_bytes)  # type: ignore[assignment]
-        return replace(kept, task=motion, load_inertia_kg_m2=load_inertia_kg_m2)
 
     def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:
         """Evaluate the responses of ``needs`` (transmission, task), those of every axis in one call per task."""
@@ -285,7 +254,7 @@ class Evaluator:
         index = self._motors.index.get(motor.name)
         if index is not None:
             for task in self._task_order(transmission):  # another task's response may not be needed
-                if not self._passing_list(transmission, task)[index]:
+                if not self._masks.passing(transmission, task)[index]:
                     return None
         responses = self.responses(transmission)
         contexts = self.contexts(motor, transmission)
@@ -293,7 +262,7 @@ class Evaluator:
         if first is None:
             return None
         demands = [context.demand for context in contexts]
-        completed, _, _ = self._complete(motor, transmission, first, demands, ())
+        completed, _, _ = self._complete(motor, transmission, first, demands)
         if completed is None:
             return None
         last = self._decided(self._deciding[1], responses, contexts, index)
@@ -357,27 +326,13 @@ class Evaluator:
         if not complete:
             return Candidate(Drivetrain(motor, transmission), mechanical, screened=True)
         demands = [context.demand for context in contexts or self.contexts(motor, transmission)]
-        passed, last, _ = self._complete(motor, transmission, mechanical, demands, ())
+        passed, last, _ = self._complete(motor, transmission, mechanical, demands)
         return passed or last
 
     def _screen(self, transmission: Transmission, complete: bool) -> BatchedScreen:
         """The leading batched checks of every catalog motor on ``transmission``: on the tasks whose
-        responses are at hand, or (``complete``) on every task (made once per transmission)."""
-        key = (transmission.axis, transmission.name)
-        kept = self._screens.get(key)
-        if kept is not None and _same(kept[0], transmission) and (kept[1].complete or not complete):
-            return kept[1]
-        checks = [check for group in self._leading for check in group]
-
-        def fetch(task: int) -> dict[str, CheckBatch]:
-            response = self.response_on(transmission, task)
-            return {check.name: self._batch(check, response) for check in checks}
-
-        ready = set(range(len(self.tasks))) if complete else set(self._at_hand(transmission))
-        at_hand = tuple(fetch(task) if task in ready else None for task in range(len(self.tasks)))
-        screen = BatchedScreen(self._leading, tuple(t.name for t in self.tasks), at_hand, fetch)
-        self._screens[key] = (transmission, screen)
-        return screen
+        responses are at hand, or (``complete``) on every task (:class:`~.screening.Screens`)."""
+        return self._screens.get(transmission, complete)
 
     def _at_hand(self, transmission: Transmission) -> list[int]:
         """The tasks whose response with ``transmission`` needs no evaluation."""
@@ -390,32 +345,13 @@ class Evaluator:
         transmission: Transmission,
         mechanical: dict[str, dict[str, CheckResult]],
         demands: list[AxisDemand],
-        chosen: tuple[Part | None, ...],
     ) -> tuple[Candidate | None, Candidate, set[str]]:
-        """The completing kinds from ``len(chosen)`` on, choice by choice: (the first candidate that passes or
-        None, the last one evaluated, the families its failures are about)."""
-        level = len(chosen)
-        kind = completing()[level]
-        so_far = dict(zip((k.family for k in completing()), chosen, strict=False))
-        later = {k.family for k in completing()[level:]}
-        for option in kind.part.choices(self.catalog, motor, so_far):  # type: ignore[attr-defined]
-            here = (*chosen, option)
-            if level + 1 < len(completing()):
-                passed, last, failing = self._complete(motor, transmission, mechanical, demands, here)
-            else:
-                parts = dict(zip((k.family for k in completing()), here, strict=True))
-                electrical = self.electrical_checks(motor, transmission, parts, demands)
-                checks = {task: report_order(mechanical[task] | electrical[task]) for task in mechanical}
-                last = Candidate(Drivetrain(motor, transmission, here), checks)  # type: ignore[arg-type]
-                passed = last if last.passed else None
-                failing = {
-                    CHECKS[r.check].family for results in electrical.values() for r in results.values() if not r.passed
-                }
-            if passed is not None:
-                return passed, last, failing
-            if level > 0 and not failing <= later:
-                break  # e.g. the amplifier fails on current: no other resistor helps, another amplifier may
-        return None, last, failing
+        """:func:`~.completing_search.first_completion` with this evaluator's electrical checks."""
+
+        def electrical(parts: Mapping[str, Part | None]) -> dict[str, dict[str, CheckResult]]:
+            return self.electrical_checks(motor, transmission, parts, demands)
+
+        return first_completion(self.catalog, motor, transmission, mechanical, electrical)
 
     def transmissions(self, axis: int) -> list[Transmission]:
         """The transmissions the catalog offers ``axis`` (within its pin), in the documented order."""
@@ -456,11 +392,6 @@ def _decision_rank(check: Check) -> tuple:
     transmission's, the motor's own, each by cost; the advisory ones (which never decide) last."""
     kind = 0 if check.batch is not None else 1 if check.family != "motor" else 2
     return (check.advisory, kind, check.cost)
-
-
-def _dynamics_bytes(dynamics: object) -> int:
-    d: TaskDynamics = dynamics  # type: ignore[assignment]
-    return d.result.array.nbytes + d.load_inertia_kg_m2.nbytes + d.held.array.nbytes
 
 
 def _same(a: Transmission, b: Transmission) -> bool:

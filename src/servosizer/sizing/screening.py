@@ -112,3 +112,39 @@ class BatchedScreen:
     def _batches(self, task: int) -> Mapping[str, CheckBatch]:
         batches = self.at_hand[task]
         return self.fetch(task) if batches is None else batches
+
+
+class Screens:
+    """Each transmission's :class:`BatchedScreen`, made once: on the tasks whose responses are at hand,
+    or made again on every task when a complete one is asked for.
+
+    ``groups``: as :class:`BatchedScreen`'s; ``tasks``: every task's name; ``batches(transmission,
+    task)``: that response's batches by check name (evaluating it if needed); ``at_hand(transmission)``:
+    the tasks whose responses need no evaluation.
+    """
+
+    def __init__(
+        self,
+        groups: tuple[tuple[Check, ...], ...],
+        tasks: tuple[str, ...],
+        batches: Callable[[Transmission, int], Mapping[str, CheckBatch]],
+        at_hand: Callable[[Transmission], list[int]],
+    ) -> None:
+        self.groups, self.tasks, self._batches, self._at_hand = groups, tasks, batches, at_hand
+        self._kept: dict[tuple[int, str], tuple[Transmission, BatchedScreen]] = {}
+
+    def get(self, transmission: Transmission, complete: bool) -> BatchedScreen:
+        key = (transmission.axis, transmission.name)
+        kept = self._kept.get(key)
+        same = kept is not None and (kept[0] is transmission or kept[0] == transmission)
+        if kept is not None and same and (kept[1].complete or not complete):
+            return kept[1]
+
+        def fetch(task: int) -> Mapping[str, CheckBatch]:
+            return self._batches(transmission, task)
+
+        ready = set(range(len(self.tasks))) if complete else set(self._at_hand(transmission))
+        at_hand = tuple(fetch(task) if task in ready else None for task in range(len(self.tasks)))
+        screen = BatchedScreen(self.groups, self.tasks, at_hand, fetch)
+        self._kept[key] = (transmission, screen)
+        return screen

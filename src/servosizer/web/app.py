@@ -15,8 +15,7 @@ import io
 import json
 import math
 import zipfile
-from collections.abc import AsyncIterator, Callable
-from dataclasses import dataclass
+from collections.abc import AsyncIterator
 from importlib import resources
 from typing import Annotated, Any
 
@@ -37,16 +36,16 @@ from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError
 from servosizer.report.bundle import report_files
 from servosizer.report.html import figures_js, plotly_js
-from servosizer.report.plot_data import diagram_data, motion_frames, plot_data
-from servosizer.report.rows import selection_rows
+from servosizer.report.plot_data import motion_frames, plot_data
 from servosizer.report.summary import samples_csv
-from servosizer.runtime import Machine
 from servosizer.sizing.response_cache import ResponseCache
-from servosizer.sizing.selection import Pin, Sizing, SizingOptions
+from servosizer.sizing.selection import Pin, SizingOptions
 
 from ..io.errors import InputError
 from . import service
 from .limits import BodyLimit
+from .memory import Memory, sizing_key
+from .parts import PARTS, Parts, diagram_parts
 from .requests import OptionsRequest, RequestError, SimulationRequest, SizingRequest, request_error
 from .simulation import RecentSizings, simulation_answer
 
@@ -210,7 +209,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
     # The responses of the tasks' stretches (rest to rest) already evaluated: an edit of one move
     # evaluates that move again, a repeated request nothing (the answers are those without it); and
     # the last sizings, which a gain edit of the simulation view simulates again without sizing.
-    memory = _Memory(ResponseCache(), RecentSizings(), SampledTasks())
+    memory = Memory(ResponseCache(), RecentSizings(), SampledTasks())
 
     async def compute(body: SizingRequest | None, what: str) -> Response:
         """Run ``what`` on the request's documents: JSON back, or the file of a download."""
@@ -226,11 +225,11 @@ def create_app(defaults: service.Documents) -> FastAPI:
             return _error(error)
         if isinstance(result, Response):
             return result
-        if isinstance(result, _Parts):
+        if isinstance(result, Parts):
             return StreamingResponse(parts(result), media_type=PARTS)
         return _Answer(result)
 
-    async def parts(answer: _Parts) -> AsyncIterator[bytes]:
+    async def parts(answer: Parts) -> AsyncIterator[bytes]:
         """The parts of an answer, a line each; an input error found after the first is the last line."""
         yield orjson.dumps(answer.first, option=orjson.OPT_NON_STR_KEYS) + b"\n"
         try:
@@ -313,76 +312,21 @@ class _Answer(JSONResponse):
         return orjson.dumps(content, option=orjson.OPT_NON_STR_KEYS)
 
 
-@dataclass(frozen=True)
-class _Memory:
-    """What the server keeps between requests (each answer is the one it would give without)."""
-
-    responses: ResponseCache
-    sizings: RecentSizings
-    tasks: SampledTasks  # the tasks sampled for them (an edit samples only the task it edits)
-
-
-#: The media type of an answer sent in parts, one JSON document a line (asked for by the page's
-#: ``Accept`` header on /api/diagrams).
-PARTS = "application/x-ndjson"
-
-
-@dataclass(frozen=True)
-class _Parts:
-    """An answer in two parts: ``first`` computed, ``rest()`` to compute once ``first`` is sent."""
-
-    first: dict[str, Any]
-    rest: Callable[[], dict[str, Any]]
-
-
-def _diagram_parts(
-    body: SizingRequest,
-    documents: service.Documents,
-    options: SizingOptions,
-    pinned: dict[int, Pin],
-    memory: _Memory,
-) -> _Parts:
-    """/api/diagrams in parts: the diagrams and checks of the settled selection first (what the page
-    draws longest), then the summary and the selection table's rows, once the candidates tried and
-    the runner-ups are found.
-    Put together they are the answer of /api/diagrams (``plot`` with ``selection``, ``summary``)."""
-    key = body.model_dump_json(exclude={"simulation"})
-    kept = memory.sizings.kept(key)
-    if kept is not None:
-        return _Parts(
-            {"plot": diagram_data(kept.sizing, histories=False)},
-            lambda: _summary_and_rows(kept.sizing, kept.machine, documents),
-        )
-    # the choice only, decided (the candidates that fail it are found with the runner-ups)
-    settled, machine = service.settle(documents, options, pinned, memory.responses, memory.tasks, keep_tried=False)
-
-    def rest() -> dict[str, Any]:
-        sized = memory.sizings.keep(key, settled.completed(), machine)
-        return _summary_and_rows(sized.sizing, machine, documents)
-
-    return _Parts({"plot": diagram_data(settled.sizing, histories=False)}, rest)
-
-
-def _summary_and_rows(sizing: Sizing, machine: Machine, documents: service.Documents) -> dict[str, Any]:
-    record = service.summary_dict(sizing, machine, documents.sources)
-    return {"summary": record, "selection": [row.model_dump() for row in selection_rows(record)]}
-
-
 def _run(
     what: str,
     body: SizingRequest,
     documents: service.Documents,
     options: SizingOptions,
     pinned: dict[int, Pin],
-    memory: _Memory,
-) -> dict[str, Any] | Response | _Parts:
+    memory: Memory,
+) -> dict[str, Any] | Response | Parts:
     if what == "frames":  # the tasks alone: no sizing
         return {"frames": service.task_frames(documents, memory.tasks)}
     if what == "diagram parts":
-        return _diagram_parts(body, documents, options, pinned, memory)
+        return diagram_parts(body, documents, options, pinned, memory)
     # The sizing of these documents, options and pins: the last few are kept (a simulation after the
     # diagrams, a gain edit, a download of what is on screen size nothing again).
-    key = body.model_dump_json(exclude={"simulation"})
+    key = sizing_key(body)
     sized = memory.sizings.get(key, lambda: service.size(documents, options, pinned, memory.responses, memory.tasks))
     if what == "simulation":
         return simulation_answer(sized, documents, body.simulation or SimulationRequest())
