@@ -175,7 +175,7 @@ const Figures = (() => {
   function torqueSpeedGrid(div, plot, instant = null) {
     const traces = [];
     const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
-      margin: { l: 60, r: 10, t: 40, b: 50 }, legend: { orientation: "h", y: -0.1, font: { size: 10 } }, uirevision: "torque-speed",
+      margin: { l: 60, r: 10, t: 64, b: 50 }, legend: { orientation: "h", y: -0.1, font: { size: 10 } }, uirevision: "torque-speed",
       annotations: [] };
     plot.axes.forEach((axis, i) => {
       const ref = i === 0 ? "" : String(i + 1);
