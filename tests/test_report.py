@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 import shutil
@@ -15,6 +16,7 @@ from click.testing import CliRunner
 
 from servosizer.cli import main
 from servosizer.io.output_directory import MARKER
+from servosizer.io.tables import csv_numbers_text
 from servosizer.report.summary import SAMPLE_COLUMNS
 from servosizer.sizing.kinds import CHECKS
 
@@ -125,6 +127,28 @@ def test_samples_csv_holds_every_sample(report):
     assert len(rows) == sum(t["samples"] for t in summary["tasks"])
     torque = np.array([float(r["M2_nm"]) for r in rows])
     assert np.abs(torque).max() == pytest.approx(summary["axes"]["M2"]["peak_torque_nm"], rel=1e-15)
+
+
+def test_numbers_csv_is_the_csv_modules_text_and_reads_back_bit_for_bit():
+    cells = [("trapezoidal", "p1 -> p2"), ("a,b", 'say "x"'), ("line\nbreak", ""), ("trapezoidal", "p1 -> p2")]
+    numbers = [
+        [1.0, -0.0, 5e-324],
+        [1.7976931348623157e308, float("nan"), -float("inf")],
+        [0.1, 2.0 / 3.0, 1e-5],
+        [3.0],
+    ]
+    header = ("task", "move, name", "a", "b", "c")
+    rows = list(zip(cells, numbers, strict=True))
+    text = csv_numbers_text(header, rows)
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerows([header, *([*c, *map(repr, n)] for c, n in rows)])
+    assert text == buffer.getvalue()
+    read = list(csv.reader(io.StringIO(text)))
+    assert tuple(read[0]) == header
+    for (expected_cells, expected), row in zip(rows, read[1:], strict=True):
+        assert tuple(row[:2]) == expected_cells
+        got = np.array([float(v) for v in row[2:]])
+        assert got.tobytes() == np.array(expected).tobytes()
 
 
 def _chromium() -> str | None:

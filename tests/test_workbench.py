@@ -329,12 +329,17 @@ def test_the_time_slider_moves_the_3d_view_and_the_diagrams_marker(browser, serv
     page.locator("#time-slider").dispatch_event("input")
     t = page.evaluate(f"window.workbench.frames[0].t_s[{frames // 3}]")
     assert f"t = {t:.3f} s" in page.locator("#time-label").inner_text()
-    marker = page.evaluate("document.getElementById('torque-speed').layout.shapes[1]")  # M2's subplot
+    find = "document.getElementById('torque-speed').data.find((t) => t.name === 'M2 instant')"
+    page.wait_for_function(f"{find}.x.length === 1")
+    marker = page.evaluate(find)
     curve = page.evaluate("window.workbench.last.plot.axes[1].curves[0]")
     times = page.evaluate("window.workbench.last.plot.tasks[0].t_s")
     nearest = int(np.argmin(np.abs(np.array(times) - t)))
-    assert (marker["xanchor"], marker["yanchor"]) == (curve["speed_rad_s"][nearest], curve["torque_nm"][nearest])
-    assert (marker["xref"], marker["yref"]) == ("x2", "y2")
+    assert (marker["x"], marker["y"]) == ([curve["speed_rad_s"][nearest]], [curve["torque_nm"][nearest]])
+    assert (marker["xaxis"], marker["yaxis"]) == ("x2", "y2")
+    # on screen: M2's subplot's last trace holds one point, at the curve's sample
+    points = "#torque-speed .subplot.x2y2 .scatterlayer .trace:last-child path.point"
+    page.wait_for_function(f"document.querySelectorAll('{points}').length === 1")
     tool = page.evaluate("document.getElementById('motion').data[13]")  # the tool, at that instant
     expected = page.evaluate(f"window.workbench.frames[0].bodies.tool[{frames // 3}]")
     assert tool["x"] == [p[0] for p in expected]

@@ -230,6 +230,21 @@ def _write_chunk(handle, chunk: TableChunk, names: Sequence[str], values: np.nda
     pacsv.write_csv(table, handle, write_options=pacsv.WriteOptions(include_header=False, quoting_style=quoting))
 
 
+def csv_numbers_text(header: Sequence[str], rows: Iterable[tuple[Sequence[str], Sequence[float]]]) -> str:
+    """:func:`csv_text` of rows of text cells then numbers (``(cells, numbers)``), the numbers by ``repr``
+    (the shortest text that reads back to the same float): the same text, the text cells quoted once
+    per distinct run of them rather than the csv module's look at every cell."""
+    lines = [csv_text(header, [])]
+    quoted: dict[tuple[str, ...], str] = {}
+    for cells, numbers in rows:
+        key = tuple(cells)
+        start = quoted.get(key)
+        if start is None:
+            start = quoted[key] = csv_text(key, [])[:-1] + ("," if key else "")
+        lines.append(start + ",".join(map(repr, numbers)) + "\n")
+    return "".join(lines)
+
+
 def csv_text(header: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
     """A CSV file's text: the header, then the rows (cells quoted where the csv module needs it)."""
     buffer = io.StringIO()

@@ -10,7 +10,7 @@ import numpy as np
 
 from servosizer import __version__
 from servosizer.io.summaries import SizingSummary, summary_record
-from servosizer.io.tables import csv_text
+from servosizer.io.tables import csv_numbers_text
 from servosizer.model.names import Q_NAMES
 from servosizer.runtime import DriveParameters, Machine
 from servosizer.sizing.check_result import CheckResult
@@ -256,8 +256,8 @@ def samples_csv(sizing: Sizing) -> str:
                 d.result.vector("band", tuple("123456")),
             ]
         )
-        rows.extend([task.name, move[k], *map(repr, values)] for k, values in enumerate(numbers.tolist()))
-    return csv_text(SAMPLE_COLUMNS, rows)
+        rows.extend(((task.name, move[k]), values) for k, values in enumerate(numbers.tolist()))
+    return csv_numbers_text(SAMPLE_COLUMNS, rows)
 
 
 __all__ = ["SAMPLE_COLUMNS", "Sources", "samples_csv", "summary_dict"]

@@ -84,8 +84,11 @@ const Figures = (() => {
     return [low - pad, high + pad];
   }
 
+  // Plotly.animate's options for an update in place: at once, without a redraw.
+  const ANIMATE = { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" };
+
   // What a drawing is made of but its numbers: the traces without their data arrays, the layout
-  // without its axes' ranges and shapes (update() compares it with the one drawn last).
+  // without its axes' ranges (update() compares it with the one drawn last).
   const DATA = new Set(["x", "y", "customdata", "text", "hovertext"]);
   function outline(traces, layout) {
     const bare = (key, value) => {
@@ -133,8 +136,10 @@ const Figures = (() => {
       const ranges = changedRanges(div.layout, layout);
       if (ranges) frame.layout = ranges; // the axes redrawn only if their ranges change (7 ms of 60)
       div.dataset.drawn = "in place";
-      return Plotly.animate(div, frame, { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" })
-        .then(() => Plotly.relayout(div, { shapes: layout.shapes || [] }))
+      const shapes = layout.shapes || [];
+      const reshaped = shapes.length || (div.layout.shapes || []).length; // shapes are not animated: relaid out
+      return Plotly.animate(div, frame, ANIMATE)
+        .then(() => (reshaped ? Plotly.relayout(div, { shapes }) : div))
         .catch(afresh); // an update that fails: drawn afresh
     }
     return afresh();
@@ -171,7 +176,8 @@ const Figures = (() => {
 
   // Every axis's torque-speed diagram as the subplots of one figure (the workbench's: one figure
   // draws in about two thirds of the time of six), two rows of three, one legend; with ``instant``
-  // ({k, t}), the marker of task k's time t on every subplot, drawn with them (as instantGrid's).
+  // ({k, t}), the marker of task k's time t on every subplot (the figure's last six traces, empty
+  // without: updated with the others, no relayout of the figure after them).
   function torqueSpeedGrid(div, plot, instant = null) {
     const traces = [];
     const layout = { grid: { rows: 2, columns: 3, pattern: "independent", ygap: 0.28, xgap: 0.12 }, height: 820,
@@ -187,7 +193,7 @@ const Figures = (() => {
       layout.annotations.push({ text: `<b>${axis.axis}</b>: ${axis.motor || "no passing drive train"}`, xref: `x${ref} domain`, yref: `y${ref} domain`,
         x: 0.5, y: 1.02, xanchor: "center", yanchor: "bottom", showarrow: false, font: { size: 12 } });
     });
-    if (instant) layout.shapes = instantShapes(plot, instant.k, instant.t);
+    traces.push(...instantTraces(plot, instant));
     layout.title = { text: "torque-speed diagrams (numbers: time from the start, s; zoom out for the peak envelope)", font: { size: 12 } };
     return update(div, traces, layout, CONFIG);
   }
@@ -197,22 +203,40 @@ const Figures = (() => {
     return Plotly.relayout(div, { shapes: [marker(axis, tasks, k, t, "")] });
   }
 
-  // The instant's markers on every subplot of torqueSpeedGrid.
+  // The instant's markers on every subplot of torqueSpeedGrid: its last six traces, updated alone.
   function instantGrid(div, plot, k, t) {
-    return queued(div, () => Plotly.relayout(div, { shapes: instantShapes(plot, k, t) }));
+    return queued(div, () => {
+      const figure = document.getElementById(div);
+      if (!figure || !figure.data) return Promise.resolve(figure); // not drawn (its drawing failed)
+      const markers = instantTraces(plot, { k, t });
+      const first = figure.data.length - markers.length;
+      return Plotly.animate(figure, { data: markers, traces: markers.map((_, i) => first + i) }, ANIMATE);
+    });
   }
 
-  // Task k's time t marked on every subplot of torqueSpeedGrid.
-  function instantShapes(plot, k, t) {
-    return plot.axes.map((axis, i) => marker(axis, plot.tasks, k, t, i === 0 ? "" : String(i + 1)));
+  // Task k's time t marked on every subplot of torqueSpeedGrid (``instant``: {k, t}, or null: no marker),
+  // one trace per subplot.
+  function instantTraces(plot, instant) {
+    return plot.axes.map((axis, i) => {
+      const ref = i === 0 ? "" : String(i + 1);
+      const [x, y] = instant ? nearest(axis, plot.tasks, instant.k, instant.t) : [[], []];
+      return { x, y, xaxis: `x${ref}`, yaxis: `y${ref}`, mode: "markers", name: `${axis.axis} instant`, showlegend: false, hoverinfo: "skip",
+        marker: { symbol: "circle-open", size: 14, color: "#000", line: { width: 2, color: "#000" } } };
+    });
   }
 
-  function marker(axis, tasks, k, t, ref) {
+  // The operating point of task k on ``axis`` at its sample nearest to time t, as [[ω], [M]].
+  function nearest(axis, tasks, k, t) {
     const times = tasks[k].t_s;
     let best = 0;
     times.forEach((value, m) => { if (Math.abs(value - t) < Math.abs(times[best] - t)) best = m; });
+    return [[axis.curves[k].speed_rad_s[best]], [axis.curves[k].torque_nm[best]]];
+  }
+
+  function marker(axis, tasks, k, t, ref) {
+    const [[x], [y]] = nearest(axis, tasks, k, t);
     return { type: "circle", xref: `x${ref}`, yref: `y${ref}`, xsizemode: "pixel", ysizemode: "pixel",
-      xanchor: axis.curves[k].speed_rad_s[best], yanchor: axis.curves[k].torque_nm[best], x0: -7, x1: 7, y0: -7, y1: 7, line: { color: "#000", width: 2 } };
+      xanchor: x, yanchor: y, x0: -7, x1: 7, y0: -7, y1: 7, line: { color: "#000", width: 2 } };
   }
 
   // The manipulator at frame 0 of one task (every body from the compiled body poses) and the TCP path.
