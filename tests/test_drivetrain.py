@@ -12,6 +12,7 @@ import pytest
 from servosizer.motion.task_file import load_tasks
 from servosizer.motion.task_motion import task_motions
 from servosizer.runtime import DriveParameters, DynamicsOptions
+from servosizer.sizing import kinds
 from servosizer.sizing.catalog import load_catalog, parse_catalog
 from servosizer.sizing.drivetrain import ScreenedChecks
 from servosizer.sizing.electrical_checks import amplifier_current_check, braking_check, regeneration_events_j
@@ -253,6 +254,25 @@ def test_a_decision_is_the_candidate_when_it_passes_and_none_otherwise(machine, 
             # the same results in the same order (repr: floats exactly, and a not-checked NaN equal to itself)
             assert repr(decision.checks) == repr(candidate.checks), (motor.name, transmission.name)
     assert passing >= 6 and decided - passing > 1000  # both outcomes met many times
+
+
+def test_a_motor_free_check_gives_every_motor_the_same_result(machine, tasks, catalog, sizing):
+    """The selection decides a motor-free check once per transmission, on the first motor's context: the
+    check must give every catalog motor on that transmission the same result, figure for figure (a check
+    declared motor-free that reads the motor fails here)."""
+    free = [check for check in kinds.CHECKS.values() if check.motor_free]
+    assert [check.name for check in free] == ["screw_critical_speed"]
+    evaluator = Evaluator(machine, tasks, catalog, SizingOptions(), sizing.drive)
+    compared = 0
+    for axis in range(6):
+        for transmission in evaluator.transmissions(axis):
+            first = [evaluator.contexts(catalog.motors[0], transmission)]
+            for motor in catalog.motors[1:]:
+                for context, reference in zip(evaluator.contexts(motor, transmission), first[0], strict=True):
+                    for check in free:
+                        assert repr(check.run(context)) == repr(check.run(reference)), (motor.name, transmission.name)
+                        compared += 1
+    assert compared > 100
 
 
 def test_a_candidate_the_batched_checks_reject_is_the_one_checked_one_by_one(machine, tasks, catalog, sizing):

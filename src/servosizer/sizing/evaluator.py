@@ -21,10 +21,10 @@ from .evaluated_responses import EvaluatedResponses
 from .kinds import report_order, stage_groups, transmission_options
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
-from .registry import Check, CheckContext
+from .registry import Check, CheckContext, kept_result
 from .response import AxisResponse, response_key
 from .response_cache import ResponseCache, TaskSamples
-from .screening import BatchedScreen, Screens
+from .screening import BatchedScreen, FreeVerdicts, Screens
 from .transmission import Transmission
 
 
@@ -70,6 +70,7 @@ class Evaluator:
             tuple(c for c in ranked if not _motor_own(c)),
             tuple(c for c in ranked if _motor_own(c)),
         )
+        self._free = FreeVerdicts(tuple(check for check in mechanical if check.motor_free))
         self._transmissions: dict[int, list[Transmission]] = {}
         self._masks = BatchedMasks(
             lambda transmission, task: self._batched_passing(self.response_on(transmission, task)),
@@ -128,16 +129,25 @@ class Evaluator:
         if not absent or index is None:
             return absent
         if decide:
-            rejected = self._masks.rejects_at_hand(transmission, index)
+            rejected = self.rejected_at_hand(motor, transmission)
         else:
             rejected = self._screen(transmission, complete=False).rejects(index)
         return [] if rejected else absent
 
     def rejected_at_hand(self, motor: Motor, transmission: Transmission) -> bool:
-        """Whether the batched checks on the tasks whose responses are at hand reject the candidate: its
-        :meth:`decision` is then None, and no response needs evaluating to know it."""
+        """Whether the batched checks or the motor-free ones on the tasks whose responses are at hand
+        reject the candidate: its :meth:`decision` is then None, and no response needs evaluating to know it."""
         index = self._motors.index.get(motor.name)
-        return index is not None and self._masks.rejects_at_hand(transmission, index)
+        if index is not None and self._masks.rejects_at_hand(transmission, index):
+            return True
+        return any(self._free_fails(motor, transmission, task) for task in self._at_hand(transmission))
+
+    def _free_fails(self, motor: Motor, transmission: Transmission, task: int) -> bool:
+        """Whether a motor-free check fails on task ``task`` with ``transmission`` (:class:`FreeVerdicts`)."""
+        if not self._free.checks:
+            return False
+        response = self.response_on(transmission, task)
+        return self._free.fails(transmission, task, response, lambda: self._context(motor, transmission, response))
 
     def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
         """The candidate :meth:`candidate` gives if the batched checks on the tasks at hand reject it
@@ -171,15 +181,22 @@ class Evaluator:
     ) -> list[CheckContext]:
         """What the checks of this drive train see on each task (``parts``: its completing parts by family;
         ``demands``: the motor's, when already built)."""
-        drives, ratio_max, losses = self.machine.model.spec.drives, self.options.inertia_ratio_max, self.options.losses
-        has_amplifiers = bool(self.catalog.amplifiers)
-        contexts = [
-            CheckContext(motor, transmission, response, drives, ratio_max, losses, parts or {}, has_amplifiers)
-            for response in self.responses(transmission)
-        ]
+        contexts = [self._context(motor, transmission, response, parts) for response in self.responses(transmission)]
         for context, demand in zip(contexts, demands or (), strict=False):
             context.__dict__["demand"] = demand  # the cached property, filled
         return contexts
+
+    def _context(
+        self,
+        motor: Motor,
+        transmission: Transmission,
+        response: AxisResponse,
+        parts: Mapping[str, Part | None] | None = None,
+    ) -> CheckContext:
+        drives, ratio_max, losses = self.machine.model.spec.drives, self.options.inertia_ratio_max, self.options.losses
+        return CheckContext(
+            motor, transmission, response, drives, ratio_max, losses, parts or {}, bool(self.catalog.amplifiers)
+        )
 
     def demands(self, motor: Motor, transmission: Transmission) -> list[AxisDemand]:
         """Every task's demand on ``motor`` with ``transmission``."""
@@ -213,7 +230,7 @@ class Evaluator:
                         continue
                     if contexts is None:
                         contexts = self.contexts(motor, transmission)
-                    results[check.name] = _run(check, contexts[k])
+                    results[check.name] = kept_result(check, contexts[k])
             if screen and any(not results[c.name].passed for results in out.values() for c in group):
                 return out, False, contexts
         return out, True, contexts
@@ -247,15 +264,17 @@ class Evaluator:
 
         A pass needs every check to pass, so the checks may be made in any order and the first
         failing one decides: the batched ones are read from a mask of the motors that pass them,
-        then the transmission's checks, then the completing parts are searched for (the search
-        reads only their own checks: it finds the same parts whatever the motor's checks give),
-        and last the motor's own checks (those that build its torque's envelopes).
+        the motor-free ones from the transmission's verdict, then the transmission's checks, then
+        the completing parts are searched for (the search reads only their own checks: it finds
+        the same parts whatever the motor's checks give), and last the motor's own checks (those
+        that build its torque's envelopes).
         """
         index = self._motors.index.get(motor.name)
-        if index is not None:
-            for task in self._task_order(transmission):  # another task's response may not be needed
-                if not self._masks.passing(transmission, task)[index]:
-                    return None
+        order = self._task_order(transmission)  # another task's response may not be needed
+        if index is not None and any(not self._masks.passing(transmission, task)[index] for task in order):
+            return None
+        if any(self._free_fails(motor, transmission, task) for task in order):
+            return None
         responses = self.responses(transmission)
         contexts = self.contexts(motor, transmission)
         first = self._decided(self._deciding[0], responses, contexts, index)
@@ -285,7 +304,7 @@ class Evaluator:
                 if check.batch is not None and index is not None:
                     result = self._batch(check, response).result(index)
                 else:
-                    result = _run(check, context)
+                    result = kept_result(check, context)
                 if not result.passed and not check.advisory:
                     return None
                 out[response.task.name][check.name] = result
@@ -302,7 +321,7 @@ class Evaluator:
         regeneration) on every task (``demands``: the motor's, when the mechanical checks built them)."""
         checks = [check for group in stage_groups("electrical") for check in group]
         return {
-            context.task.name: {check.name: _run(check, context) for check in checks}
+            context.task.name: {check.name: kept_result(check, context) for check in checks}
             for context in self.contexts(motor, transmission, parts, demands)
         }
 
@@ -369,17 +388,6 @@ class Evaluator:
             if pin.motor is None or motor.name == pin.motor:
                 for transmission in transmissions:
                     yield motor, transmission
-
-
-def _run(check: Check, context: CheckContext) -> CheckResult:
-    """``check`` on ``context``, made once per response and :attr:`CheckContext.result_key`: kept with the
-    response (a task left unedited brings its candidates' results to the next sizing)."""
-    kept = context.response.__dict__.setdefault("_results", {})
-    key = (check.name, context.result_key)
-    result = kept.get(key)
-    if result is None:
-        result = kept[key] = check.run(context)
-    return result
 
 
 def _motor_own(check: Check) -> bool:

@@ -88,7 +88,9 @@ class Check:
     mechanical stage, cheapest first; checks of one cost are made together. An ``advisory`` check
     is reported and never decides. ``batch``, for a motor check that reads no motor's own torque,
     evaluates it for every catalog motor on a transmission at once (the selection reads a
-    candidate's result from it; ``evaluate`` gives the same for one motor).
+    candidate's result from it; ``evaluate`` gives the same for one motor). A ``motor_free`` check
+    reads the transmission and the response alone, never the motor (a screw's critical speed: the
+    shaft's speed): the selection decides it once per transmission for every motor on it.
     """
 
     name: str
@@ -101,10 +103,13 @@ class Check:
     part: type | None = None
     advisory: bool = False
     batch: Callable[[MotorBatch], CheckBatch] | None = None
+    motor_free: bool = False
 
     def __post_init__(self) -> None:
         if self.batch is not None and (self.family != "motor" or self.part is not None or self.advisory):
             raise ValueError(f"check {self.name!r}: only a motor check that always applies and decides is batched")
+        if self.motor_free and (self.batch is not None or self.advisory or self.stage != "mechanical"):
+            raise ValueError(f"check {self.name!r}: a motor-free check is a mechanical one that decides, not batched")
 
     def run(self, context: CheckContext) -> CheckResult:
         """The check's result on ``context``, marked advisory as declared."""
@@ -114,4 +119,15 @@ class Check:
         return replace(result, advisory=True) if self.advisory else result
 
 
-__all__ = ["Check", "CheckContext", "Stage"]
+def kept_result(check: Check, context: CheckContext) -> CheckResult:
+    """``check`` on ``context``, made once per response and :attr:`CheckContext.result_key`: kept with the
+    response (a task left unedited brings its candidates' results to the next sizing)."""
+    kept = context.response.__dict__.setdefault("_results", {})
+    key = (check.name, context.result_key)
+    result = kept.get(key)
+    if result is None:
+        result = kept[key] = check.run(context)
+    return result
+
+
+__all__ = ["Check", "CheckContext", "Stage", "kept_result"]

@@ -286,7 +286,7 @@ def screw_checks(
     return {name: check(screw, duty) for name, check in _SCREW_CHECK_FUNCTIONS.items()}
 
 
-def _declare(name: str, title: str, short: str) -> Check:
+def _declare(name: str, title: str, short: str, motor_free: bool = False) -> Check:
     function = _SCREW_CHECK_FUNCTIONS[name]
     return Check(
         name,
@@ -297,6 +297,7 @@ def _declare(name: str, title: str, short: str) -> Check:
         cost=10,
         evaluate=lambda context: function(context.transmission.part, ScrewDuty.of(context)),  # type: ignore[arg-type]
         part=Screw,
+        motor_free=motor_free,
     )
 
 
@@ -306,6 +307,7 @@ CHECKS = (
         "screw_critical_speed",
         "screw speed vs 0.8 x critical speed (and the nut's limit)",
         "screw critical speed",
+        motor_free=True,  # the shaft's speed and the screw's mounting: no motor's figure
     ),
     _declare("screw_buckling", "peak compressive axial force vs 0.5 x Euler buckling load", "screw buckling"),
     _declare("screw_life", "required life vs L10 from the cubic-mean load", "screw life"),
