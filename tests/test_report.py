@@ -254,3 +254,28 @@ def test_no_passing_motor_exits_3_with_a_report(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["complete"] is False
     assert summary["axes"]["M1"]["motor"] is None and summary["axes"]["M1"]["no_motor_passes"]
+
+
+def test_compiled_templates_are_kept_in_the_users_cache_and_an_unwritable_one_is_passed_by(tmp_path, monkeypatch):
+    from jinja2 import Environment
+
+    from servosizer.report import html
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    html._environment.cache_clear()
+    try:
+        first = html._environment().get_template("report.html.j2")
+        assert len(list((tmp_path / "servosizer" / "templates").iterdir())) == 1
+        html._environment.cache_clear()
+        with monkeypatch.context() as patched:  # the second process's environment compiles nothing
+            patched.setattr(Environment, "compile", lambda *a, **k: pytest.fail("compiled again"))
+            again = html._environment().get_template("report.html.j2")
+        assert again.root_render_func.__code__.co_code == first.root_render_func.__code__.co_code
+        blocked = tmp_path / "blocked"
+        blocked.write_text("a file where the cache directory would be")
+        monkeypatch.setenv("XDG_CACHE_HOME", str(blocked))
+        html._environment.cache_clear()
+        unkept = html._environment().get_template("report.html.j2")
+        assert unkept.root_render_func.__code__.co_code == first.root_render_func.__code__.co_code
+    finally:
+        html._environment.cache_clear()

@@ -3,14 +3,19 @@
 from __future__ import annotations
 
 import base64
+import contextlib
+import functools
+import importlib.util
 import io
 import json
 import math
+import os
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from jinja2 import Environment, PackageLoader, StrictUndefined, select_autoescape
+from jinja2 import Environment, FileSystemBytecodeCache, PackageLoader, StrictUndefined, select_autoescape
+from jinja2.bccache import Bucket
 
 from servosizer.model.names import MOTOR_NAMES
 from servosizer.sizing.kinds import CHECKS, TRANSMISSION_KINDS, completing
@@ -85,15 +90,36 @@ def _worst(candidate: Candidate) -> float:
 
 def render(template_name: str, figures_png: dict[str, bytes], **context: Any) -> str:
     """A template of ``templates/`` rendered with the figures embedded as base64 PNG."""
-    environment = Environment(
+    figures = {name: base64.b64encode(data).decode("ascii") for name, data in figures_png.items()}
+    return _environment().get_template(template_name).render(figures=figures, **context)
+
+
+class _QuietBytecodeCache(FileSystemBytecodeCache):
+    """Jinja's bytecode cache of compiled templates, which a directory it cannot write to leaves unused."""
+
+    def dump_bytecode(self, bucket: Bucket) -> None:
+        with contextlib.suppress(OSError):
+            super().dump_bytecode(bucket)
+
+
+@functools.cache
+def _environment() -> Environment:
+    """The templates' environment, made once per process; their compiled code kept by Jinja in the
+    user's cache directory ($XDG_CACHE_HOME or ~/.cache, servosizer/templates: a template compiles in
+    tens of milliseconds, a report is rendered in a few), keyed by each template's text."""
+    cache = None
+    with contextlib.suppress(OSError, RuntimeError):
+        root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "servosizer" / "templates"
+        root.mkdir(parents=True, exist_ok=True)
+        cache = _QuietBytecodeCache(str(root))
+    return Environment(
         loader=PackageLoader("servosizer.report", "templates"),
         autoescape=select_autoescape(["html", "j2"]),
         undefined=StrictUndefined,
         trim_blocks=True,
         lstrip_blocks=True,
+        bytecode_cache=cache,
     )
-    figures = {name: base64.b64encode(data).decode("ascii") for name, data in figures_png.items()}
-    return environment.get_template(template_name).render(figures=figures, **context)
 
 
 def render_report(sizing: Sizing, summary: dict[str, Any], figure_data: dict[str, Any]) -> str:
@@ -123,10 +149,11 @@ def figures_js() -> str:
 
 
 def plotly_js() -> str:
-    """plotly.js as the installed plotly package ships it."""
-    import plotly
-
-    return (Path(plotly.__file__).parent / "package_data" / "plotly.min.js").read_text()
+    """plotly.js as the installed plotly package ships it (found without importing plotly's Python side)."""
+    spec = importlib.util.find_spec("plotly")
+    if spec is None or not spec.submodule_search_locations:
+        raise RuntimeError("the plotly package is not installed: its plotly.min.js draws the report's figures")
+    return (Path(spec.submodule_search_locations[0]) / "package_data" / "plotly.min.js").read_text()
 
 
 def script_json(data: Any) -> str:
