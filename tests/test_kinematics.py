@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 import pytest
 
 from servosizer.model.names import BODY_NAMES, Q_NAMES
 from servosizer.runtime import Machine
 from servosizer.runtime.checks import InvalidInputError, RangeLimitError, SingularityError, UnreachableError
+from servosizer.runtime.library import default_threads, kernel_threads
 
 from . import inputs
 from .conftest import random_states
@@ -227,6 +230,23 @@ def test_layouts_and_threads_agree_exactly(machine: Machine) -> None:
     assert np.array_equal(f(q[:-13], threads=2), f(q[:-13], threads=1))
     # A lone sample runs the loop's scalar remainder (libm rather than libmvec): ulps apart at most.
     assert np.allclose(f(q[0]), reference[0], rtol=1e-14, atol=1e-14)
+
+
+def test_a_threads_own_kernel_threads_hold_in_its_block_alone(machine: Machine) -> None:
+    """kernel_threads(1) runs the calling thread's kernels on one thread (the same bits as two), inside
+    its block only, and not another thread's."""
+    q = random_states(machine, 30_000, seed=12)
+    f = machine.function("direct_kinematics")
+    both = default_threads()
+    seen: list[int] = []
+    with kernel_threads(1):
+        assert default_threads() == 1
+        one = f(q)
+        other = threading.Thread(target=lambda: seen.append(default_threads()))
+        other.start()
+        other.join()
+    assert seen == [both] and default_threads() == both
+    assert np.array_equal(one, f(q))
 
 
 def test_bad_samples_are_named() -> None:

@@ -9,11 +9,13 @@ names, the model hash); loading checks that hash against the model.
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import json
 import os
 import shlex
-from collections.abc import Mapping
+import threading
+from collections.abc import Iterator, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from importlib import util
@@ -54,12 +56,31 @@ class FunctionInfo:
         return tuple(len(elements) for _, elements in self.inputs)
 
 
+_calling = threading.local()  # the calling thread's own count (kernel_threads)
+
+
 def default_threads() -> int:
-    """Worker threads for large batches: every core this process may use."""
+    """Worker threads for large batches: every core this process may use (or the count the calling
+    thread set with :func:`kernel_threads`)."""
+    own = getattr(_calling, "threads", None)
+    if own is not None:
+        return own
     try:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # pragma: no cover - non-Linux
         return max(1, os.cpu_count() or 1)
+
+
+@contextlib.contextmanager
+def kernel_threads(count: int) -> Iterator[None]:
+    """The calling thread's kernels run on ``count`` threads inside the block (work that shares the
+    machine with another, e.g. a server's answer computed while a browser on the same machine draws)."""
+    saved = getattr(_calling, "threads", None)
+    _calling.threads = max(1, count)
+    try:
+        yield
+    finally:
+        _calling.threads = saved
 
 
 class CompiledFunction:

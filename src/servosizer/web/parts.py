@@ -12,6 +12,7 @@ from typing import Any
 from servosizer.report.plot_data import diagram_data
 from servosizer.report.rows import selection_rows
 from servosizer.runtime import Machine
+from servosizer.runtime.library import kernel_threads
 from servosizer.sizing.selection import Pin, Sizing, SizingOptions
 
 from . import service
@@ -49,7 +50,10 @@ def diagram_parts(
     settled, machine = service.settle(documents, options, pinned, memory.responses, memory.tasks, keep_tried=False)
 
     def rest() -> dict[str, Any]:
-        sized = memory.sizings.keep(key, settled.completed(), machine)
+        # computed while the page draws the first part: on one core, the other left to a browser on
+        # this machine (the kernels' share of the rest is small; two threads made it no sooner)
+        with kernel_threads(1):
+            sized = memory.sizings.keep(key, settled.completed(), machine)
         return _summary_and_rows(sized.sizing, machine, documents)
 
     return Parts({"plot": diagram_data(settled.sizing, histories=False)}, rest)
