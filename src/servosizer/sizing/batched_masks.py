@@ -27,7 +27,7 @@ class BatchedMasks:
     ) -> None:
         self._mask, self._at_hand, self._generation = mask, at_hand, generation
         self._lists: dict[tuple[int, str, int], tuple[Transmission, list[bool]]] = {}
-        self._hand: dict[int, tuple[Transmission, int, list[list[bool]]]] = {}  # by id(transmission)
+        self._hand: dict[int, list] = {}  # by id(transmission): see _at_hand_entry
 
     def passing(self, transmission: Transmission, task: int) -> list[bool]:
         """Per motor, whether it passes every batched check on task ``task`` with ``transmission``."""
@@ -37,15 +37,25 @@ class BatchedMasks:
             kept = self._lists[key] = (transmission, self._mask(transmission, task).tolist())
         return kept[1]
 
-    def rejects_at_hand(self, transmission: Transmission, index: int) -> bool:
-        """Whether motor ``index`` fails a batched check on some task whose response is at hand."""
-        return any(not passing[index] for passing in self._passing_at_hand(transmission))
+    def rejects_at_hand(self, transmission: Transmission, index: int, free_fails: Callable[[], bool]) -> bool:
+        """Whether motor ``index`` fails a batched check on some task whose response is at hand, or (for a
+        motor they pass) ``free_fails()`` says the transmission fails its motor-free checks there
+        (asked once per transmission until responses are evaluated again)."""
+        kept = self._at_hand_entry(transmission)
+        if kept[2] is not None and kept[2][index]:
+            return True
+        if kept[3] is None:
+            kept[3] = free_fails()
+        return kept[3]
 
-    def _passing_at_hand(self, transmission: Transmission) -> list[list[bool]]:
+    def _at_hand_entry(self, transmission: Transmission) -> list:
+        """[transmission, generation, per motor whether a mask at hand rejects it (None: no mask at hand), the
+        motor-free verdict (None: not asked yet)]."""
         generation = self._generation()
         kept = self._hand.get(id(transmission))
         if kept is None or kept[0] is not transmission or kept[1] != generation:
             hand = self._at_hand(transmission)
             masks = [self.passing(transmission, task) for task, ready in enumerate(hand) if ready]
-            kept = self._hand[id(transmission)] = (transmission, generation, masks)
-        return kept[2]
+            rejected = [not all(passes) for passes in zip(*masks, strict=True)] if masks else None
+            kept = self._hand[id(transmission)] = [transmission, generation, rejected, None]
+        return kept

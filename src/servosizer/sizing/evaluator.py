@@ -138,9 +138,11 @@ class Evaluator:
         """Whether the batched checks or the motor-free ones on the tasks whose responses are at hand
         reject the candidate: its :meth:`decision` is then None, and no response needs evaluating to know it."""
         index = self._motors.index.get(motor.name)
-        if index is not None and self._masks.rejects_at_hand(transmission, index):
-            return True
-        return any(self._free_fails(motor, transmission, task) for task in self._at_hand(transmission))
+
+        def free_fails() -> bool:
+            return any(self._free_fails(motor, transmission, task) for task in self._at_hand(transmission))
+
+        return free_fails() if index is None else self._masks.rejects_at_hand(transmission, index, free_fails)
 
     def _free_fails(self, motor: Motor, transmission: Transmission, task: int) -> bool:
         """Whether a motor-free check fails on task ``task`` with ``transmission`` (:class:`FreeVerdicts`)."""
