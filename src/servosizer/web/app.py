@@ -226,25 +226,20 @@ def create_app(defaults: service.Documents) -> FastAPI:
         if isinstance(result, Response):
             return result
         if isinstance(result, Parts):
-            # the rest computed from now on, while the first part is sent and drawn (its error, if the
-            # client has gone before it is sent, is retrieved: not logged as never retrieved)
-            rest = asyncio.create_task(rest_of(result))
-            rest.add_done_callback(lambda task: task.cancelled() or task.exception())
-            return StreamingResponse(parts(result.first, rest), media_type=PARTS)
+            return StreamingResponse(parts(result), media_type=PARTS)
         return _Answer(result)
 
-    async def rest_of(answer: Parts) -> dict[str, Any]:
-        async with slots:
-            return await asyncio.to_thread(answer.rest)
-
-    async def parts(first: dict[str, Any], rest: asyncio.Task) -> AsyncIterator[bytes]:
-        """The parts of an answer, a line each; an input error found after the first is the last line."""
-        yield orjson.dumps(first, option=orjson.OPT_NON_STR_KEYS) + b"\n"
+    async def parts(answer: Parts) -> AsyncIterator[bytes]:
+        """The parts of an answer, a line each; an input error found after the first is the last line.
+        The rest is computed once the first is sent (a thread started sooner would share the
+        interpreter's lock with the first's encoding and sending)."""
+        yield orjson.dumps(answer.first, option=orjson.OPT_NON_STR_KEYS) + b"\n"
         try:
-            last = await rest
+            async with slots:
+                rest = await asyncio.to_thread(answer.rest)
         except service.INPUT_ERRORS as error:
-            last = error.record()
-        yield orjson.dumps(last, option=orjson.OPT_NON_STR_KEYS) + b"\n"
+            rest = error.record()
+        yield orjson.dumps(rest, option=orjson.OPT_NON_STR_KEYS) + b"\n"
 
     @app.get("/api/health")
     async def health() -> dict[str, str]:
