@@ -24,7 +24,7 @@ Request = tuple[Transmission, float | None]
 
 
 class EvaluatedResponses:
-    """Responses by key ((axis, lead or column, friction, rotor) as :meth:`Evaluator._response_key` makes
+    """Responses by key ((axis, lead or column, friction, rotor) as :meth:`TransmissionResponses.key` makes
     it) and task; ``requests()`` gives every key a pass may read, made when first needed."""
 
     def __init__(

@@ -15,21 +15,20 @@ from .batched_masks import BatchedMasks
 from .catalog import Catalog
 from .check_result import AxisDemand, CheckResult
 from .completing_search import first_completion
-from .demand import TaskDynamics, evaluate_task, kept_task_dynamics
 from .drivetrain import Candidate, Drivetrain, Pin, SizingOptions
-from .evaluated_responses import EvaluatedResponses
 from .kinds import report_order, stage_groups, transmission_options
 from .motor_batch import CheckBatch, MotorBatch, MotorTable
 from .parts import Motor, Part
 from .registry import Check, CheckContext, kept_result
-from .response import AxisResponse, response_key
+from .response import AxisResponse
 from .response_cache import ResponseCache, TaskSamples
 from .screening import BatchedScreen, FreeVerdicts, Screens
 from .transmission import Transmission
+from .transmission_responses import TransmissionResponses
 
 
 class Evaluator:
-    """Checks of candidate drive trains on one axis, the responses cached per transmission."""
+    """Checks of candidate drive trains on each axis; the responses they read are :attr:`responses_of`'s."""
 
     def __init__(
         self,
@@ -45,11 +44,20 @@ class Evaluator:
     ) -> None:
         self.machine, self.tasks, self.catalog, self.options, self.drive = machine, tasks, catalog, options, drive
         self.pinned = pinned or {}
-        self._evaluated = EvaluatedResponses(
-            machine, tasks, drive, options.friction, self._requests, cache, lazy, {} if samples is None else samples
+        self._transmissions: dict[int, list[Transmission]] = {}
+        #: each transmission's responses on each task (:mod:`.transmission_responses`)
+        self.responses_of = TransmissionResponses(
+            machine,
+            tasks,
+            catalog,
+            drive,
+            options.friction,
+            self.pinned,
+            self.transmissions,
+            cache,
+            lazy,
+            {} if samples is None else samples,
         )
-        # each transmission's own responses per task (None: not yet), with the transmission they are for
-        self._by_transmission: dict[tuple[int, str], tuple[Transmission, list[AxisResponse | None]]] = {}
         self._motors = MotorTable(tuple(catalog.motors))
         self._mechanical_groups = stage_groups("mechanical")
         mechanical = [check for group in self._mechanical_groups for check in group]
@@ -60,71 +68,30 @@ class Evaluator:
             self._leading,
             tuple(t.name for t in tasks),
             lambda transmission, task: {
-                check.name: self._batch(check, self.response_on(transmission, task)) for check in leading
+                check.name: self._batch(check, self.responses_of.response_on(transmission, task)) for check in leading
             },
             self._at_hand,
         )
-        self._keys: dict[tuple[int, str], tuple[Transmission, tuple]] = {}
         ranked = sorted(mechanical, key=_decision_rank)  # (before the completing parts, after them)
         self._deciding = (
             tuple(c for c in ranked if not _motor_own(c)),
             tuple(c for c in ranked if _motor_own(c)),
         )
         self._free = FreeVerdicts(tuple(check for check in mechanical if check.motor_free))
-        self._transmissions: dict[int, list[Transmission]] = {}
         self._masks = BatchedMasks(
-            lambda transmission, task: self._batched_passing(self.response_on(transmission, task)),
-            lambda transmission: [r is not None for r in self._evaluated.found(self._response_key(transmission))],
-            lambda: self._evaluated.generation,
+            lambda transmission, task: self._batched_passing(self.responses_of.response_on(transmission, task)),
+            self.responses_of.at_hand,
+            lambda: self.responses_of.generation,
         )
 
     def responses(self, transmission: Transmission) -> list[AxisResponse]:
-        """Every task's response with ``transmission``: computed once per lead or ratio and friction
-        (and evaluated at the rotor itself where the axis's motor is pinned: half the work)."""
-        return [self.response_on(transmission, k) for k in range(len(self.tasks))]
-
-    def response_on(self, transmission: Transmission, task: int) -> AxisResponse:
-        """Task ``task``'s response with ``transmission`` (evaluated as :mod:`.evaluated_responses` says)."""
-        key = (transmission.axis, transmission.name)
-        entry = self._by_transmission.get(key)
-        if entry is None or not _same(entry[0], transmission):
-            entry = self._by_transmission[key] = (transmission, [None] * len(self.tasks))
-        mine = entry[1]
-        if mine[task] is None:
-            base = self._evaluated.get(self._response_key(transmission), task)
-            mine[task] = base if _same(base.transmission, transmission) else base.sharing(transmission)
-        return mine[task]  # type: ignore[return-value]
-
-    def _task_order(self, transmission: Transmission) -> list[int]:
-        """The tasks, those whose response with ``transmission`` is at hand first."""
-        found = self._evaluated.found(self._response_key(transmission))
-        return sorted(range(len(self.tasks)), key=lambda k: found[k] is None)
-
-    def _response_key(self, transmission: Transmission) -> tuple:
-        """What ``transmission``'s responses are found by (made once per transmission)."""
-        kept = self._keys.get((transmission.axis, transmission.name))
-        if kept is not None and _same(kept[0], transmission):
-            return kept[1]
-        pin = self.pinned.get(transmission.axis, Pin())
-        rotor = self.catalog.motor(pin.motor).rotor_inertia_kg_m2 if pin.motor is not None else None
-        key = (*response_key(transmission), rotor)
-        self._keys[(transmission.axis, transmission.name)] = (transmission, key)
-        return key
-
-    def _requests(self) -> dict[tuple, tuple[Transmission, float | None]]:
-        """Every response key the axes may read, with its request (the first transmission that has it)."""
-        wanted: dict[tuple, tuple[Transmission, float | None]] = {}
-        for axis in range(6):
-            for transmission in self.transmissions(axis):
-                key = self._response_key(transmission)
-                wanted.setdefault(key, (transmission, key[-1]))
-        return wanted
+        """Every task's response with ``transmission`` (:meth:`TransmissionResponses.responses`)."""
+        return self.responses_of.responses(transmission)
 
     def missing(self, motor: Motor, transmission: Transmission, decide: bool) -> list[int]:
         """The tasks whose responses with ``transmission`` the candidate (``decide``: its decision) would
         evaluate: none where the responses at hand already reject it by the batched checks."""
-        found = self._evaluated.found(self._response_key(transmission))
-        absent = [task for task in range(len(self.tasks)) if found[task] is None]
+        absent = [task for task, ready in enumerate(self.responses_of.at_hand(transmission)) if not ready]
         index = self._motors.index.get(motor.name)
         if not absent or index is None:
             return absent
@@ -148,7 +115,7 @@ class Evaluator:
         """Whether a motor-free check fails on task ``task`` with ``transmission`` (:class:`FreeVerdicts`)."""
         if not self._free.checks:
             return False
-        response = self.response_on(transmission, task)
+        response = self.responses_of.response_on(transmission, task)
         return self._free.fails(transmission, task, response, lambda: self._context(motor, transmission, response))
 
     def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
@@ -158,21 +125,6 @@ class Evaluator:
         if index is None:
             return None
         return self._screen(transmission, complete=False).candidate(motor, transmission, index)
-
-    def task_dynamics(self, task: int, transmission: np.ndarray, load_inertia_kg_m2: np.ndarray | None) -> TaskDynamics:
-        """:func:`evaluate_task` of task ``task`` on this drive (``transmission``: the shaft inertias
-        without the rotors), kept in the cache (:func:`kept_task_dynamics`)."""
-        friction, cache = self.options.friction, self._evaluated.cache
-        if cache is None:
-            return evaluate_task(self.machine, self.tasks[task], self.drive, friction, transmission, load_inertia_kg_m2)
-        digest = self._evaluated.samples(task).digest
-        return kept_task_dynamics(
-            cache, self.machine, self.tasks[task], digest, self.drive, friction, transmission, load_inertia_kg_m2
-        )
-
-    def prefetch(self, needs: list[tuple[Transmission, int]]) -> None:
-        """Evaluate the responses of ``needs`` (transmission, task), those of every axis in one call per task."""
-        self._evaluated.prefetch([(self._response_key(transmission), task) for transmission, task in needs])
 
     def contexts(
         self,
@@ -272,7 +224,7 @@ class Evaluator:
         that build its torque's envelopes).
         """
         index = self._motors.index.get(motor.name)
-        order = self._task_order(transmission)  # another task's response may not be needed
+        order = self.responses_of.task_order(transmission)  # another task's response may not be needed
         if index is not None and any(not self._masks.passing(transmission, task)[index] for task in order):
             return None
         if any(self._free_fails(motor, transmission, task) for task in order):
@@ -357,8 +309,7 @@ class Evaluator:
 
     def _at_hand(self, transmission: Transmission) -> list[int]:
         """The tasks whose response with ``transmission`` needs no evaluation."""
-        found = self._evaluated.found(self._response_key(transmission))
-        return [task for task in range(len(self.tasks)) if found[task] is not None]
+        return [task for task, ready in enumerate(self.responses_of.at_hand(transmission)) if ready]
 
     def _complete(
         self,
@@ -402,7 +353,3 @@ def _decision_rank(check: Check) -> tuple:
     transmission's, the motor's own, each by cost; the advisory ones (which never decide) last."""
     kind = 0 if check.batch is not None else 1 if check.family != "motor" else 2
     return (check.advisory, kind, check.cost)
-
-
-def _same(a: Transmission, b: Transmission) -> bool:
-    return a is b or a == b

@@ -145,7 +145,7 @@ def every_axis(evaluator: Evaluator, steps: list[Steps]) -> list[AxisSelection]:
             except StopIteration as stop:
                 done[axis] = stop.value
         waiting = [axis for axis in waiting if axis not in done]
-        evaluator.prefetch(needs)
+        evaluator.responses_of.prefetch(needs)
     return [done[axis] for axis in range(len(steps))]
 
 
@@ -312,7 +312,7 @@ def settle_drivetrains(
         if following == drive:  # the choice was made with its own parts: settled
             if decide and keep_tried:  # its candidates tried, kept this time (its responses are at hand)
                 selections = every_axis(evaluator, [axis_steps(evaluator, axis, False) for axis in range(6)])
-            evaluator.prefetch(
+            evaluator.responses_of.prefetch(
                 [(s.chosen.drivetrain.transmission, task) for s in selections if s.chosen for task in range(len(tasks))]
             )
             return Settled(evaluator, _sizing(evaluator, selections, history), tried_kept=keep_tried)
@@ -345,7 +345,7 @@ def _sizing(evaluator: Evaluator, selections: list[AxisSelection], history: list
         load = None
         if all(d is not None for d in demands):
             load = np.column_stack([d[index].load_inertia_kg_m2 for d in demands])  # type: ignore[index]
-        dynamics.append(evaluator.task_dynamics(index, transmission, load))
+        dynamics.append(evaluator.responses_of.task_dynamics(index, transmission, load))
     if options.losses == "efficiency":  # the motor torques with the losses (in a copy: a cache may hold the result)
         dynamics = [replace(d, result=Result(d.result.array.copy(), d.result.names)) for d in dynamics]
         for k, s in enumerate(selections):
