@@ -105,8 +105,8 @@ class _QuietBytecodeCache(FileSystemBytecodeCache):
 @functools.cache
 def _environment() -> Environment:
     """The templates' environment, made once per process; their compiled code kept by Jinja in the
-    user's cache directory ($XDG_CACHE_HOME or ~/.cache, servosizer/templates: a template compiles in
-    tens of milliseconds, a report is rendered in a few), keyed by each template's text."""
+    user's cache directory ($XDG_CACHE_HOME or ~/.cache, servosizer/templates: the report's template
+    compiles in some 40-70 ms on first use in a process), keyed by each template's text."""
     cache = None
     with contextlib.suppress(OSError, RuntimeError):
         root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "servosizer" / "templates"

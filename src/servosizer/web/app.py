@@ -254,7 +254,7 @@ def create_app(defaults: service.Documents) -> FastAPI:
     def endpoint(what: str):
         async def answer(request: Request, body: Annotated[SizingRequest | None, Body()] = None) -> Response:
             if what == "diagrams" and PARTS in request.headers.get("accept", ""):
-                return await compute(body, "diagram parts")  # the page's: see _diagram_parts
+                return await compute(body, "diagram parts")  # the page's: see web/parts.py
             return await compute(body, what)
 
         return answer

@@ -88,7 +88,7 @@ const Figures = (() => {
   const ANIMATE = { transition: { duration: 0 }, frame: { duration: 0, redraw: false }, mode: "immediate" };
 
   // What a drawing is made of but its numbers: the traces without their data arrays, the layout
-  // without its axes' ranges (update() compares it with the one drawn last).
+  // without its axes' ranges and shapes (update() compares it with the one drawn last).
   const DATA = new Set(["x", "y", "customdata", "text", "hovertext"]);
   function outline(traces, layout) {
     const bare = (key, value) => {
