@@ -19,6 +19,7 @@ from servosizer_bench.sizing import interpreter_pace_ms
 
 from servosizer.cli import main
 from servosizer.cli.serve import is_local
+from servosizer.report.rows import selection_rows
 from servosizer.report.skeleton import skeletons
 from servosizer.report.summary import SAMPLE_COLUMNS
 from servosizer.web.limits import MAX_BODY_BYTES
@@ -196,6 +197,14 @@ def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path
             (checks["rms_torque"]["utilisation"] for checks in summary["axes"][axis]["checks"].values()),
         )
         assert _utilisation(page, axis, "rms_torque") == pytest.approx(worst, rel=1e-9)
+    # the selection table, drawn from the answer's first part, is the command line's selection
+    for row in selection_rows(summary):
+        cells = page.locator(f'#selection-table tr[data-axis="{row.axis}"] td').all_inner_texts()
+        parts = [row.axis, row.motor or "none passes", row.transmission or "-"]
+        parts += [name or "-" for name in row.completion.values()]
+        assert cells[: len(parts)] == parts
+        assert cells[len(parts)] == f"{row.binding_short} ({row.binding_task})"
+        assert float(cells[len(parts) + 1].rstrip(" %")) == pytest.approx(100 * row.utilisation, abs=0.051)
     assert not errors, errors
     context.close()
 
@@ -405,15 +414,19 @@ def _median_edit_ms(page, edits: int = 20) -> float:
 @pytest.mark.skipif(not os.environ.get("SERVOSIZER_WORKBENCH_LATENCY"), reason="a benchmark, not a test")
 def test_latency_of_an_edit(browser, server):
     """SERVOSIZER_WORKBENCH_LATENCY=1: the medians of 20 edits, from the change to the page redrawn with
-    the final answer; with the drive trains chosen automatically, and with every axis pinned."""
+    the final choice (its diagrams, checks and selection table), and to the whole answer in (the
+    summary, with the runner-ups and the candidates tried); with the drive trains chosen
+    automatically, and with every axis pinned."""
     context, page, _ = _open(browser, server)
     automatic = _median_edit_ms(page)
+    whole = statistics.median(page.evaluate("window.workbench.answerLatencies.slice(-20)"))
     count = int(page.evaluate("document.body.dataset.updates"))
     page.locator("#pin-all").click()
     page.wait_for_function(f"Number(document.body.dataset.updates) > {count}", timeout=60_000)
     pinned = _median_edit_ms(page)
     print(
-        f"\nworkbench edit latency, median of 20: automatic selection {automatic:.0f} ms; "
+        f"\nworkbench edit latency, median of 20: automatic selection {automatic:.0f} ms (the whole answer "
+        f"{whole:.0f} ms); "
         f"every axis pinned {pinned:.0f} ms (pace {interpreter_pace_ms():.0f} ms after)"
     )
     context.close()

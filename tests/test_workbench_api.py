@@ -32,8 +32,9 @@ def _parts(client, body: dict) -> list[dict]:
 
 
 def test_the_diagrams_in_parts_put_together_are_the_diagrams(client, defaults):
-    """The page's answer in parts: the diagrams and checks first, then the summary and the selection
-    table; put together, the JSON answer of /api/diagrams, whether the sizing was kept or not."""
+    """The page's answer in parts: the diagrams, checks and the choice's rows first, then the summary and
+    the selection table; put together, the JSON answer of /api/diagrams, whether the sizing was kept or
+    not; the choice's rows are the selection table's, without the runner-up and the rejected."""
     for body, parts_first in (({}, False), (_edited(defaults, 2.91), True), (_edited(defaults, 2.92), False)):
         if parts_first:
             parts = _parts(client, body)
@@ -41,9 +42,12 @@ def test_the_diagrams_in_parts_put_together_are_the_diagrams(client, defaults):
         else:
             whole = client.post("/api/diagrams", json=body).json()
             parts = _parts(client, body)
-        assert [set(part) for part in parts] == [{"plot"}, {"summary", "selection"}]
+        assert [set(part) for part in parts] == [{"plot", "choice"}, {"summary", "selection"}]
         first, rest = parts
         assert {"summary": rest["summary"], "plot": {**first["plot"], "selection": rest["selection"]}} == whole
+        shown = [{key: row[key] for key in first["choice"][0]} for row in rest["selection"]]
+        assert first["choice"] == shown and set(rest["selection"][0]) - set(shown[0]) == {"runner_up", "rejected"}
+        assert [row["motor"] for row in first["choice"]] == [a["motor"] for a in whole["summary"]["axes"].values()]
     assert whole["summary"]["axes"]["M1"]["runner_up"] is not None  # the rest holds the runner-ups
 
 
@@ -68,7 +72,7 @@ def test_the_first_part_is_sent_before_the_runner_ups_are_looked_for(server, def
         first = json.loads(response.readline())
         first_read.set()
         rest = json.loads(response.readline())
-    assert set(first) == {"plot"} and set(rest) == {"summary", "selection"}
+    assert set(first) == {"plot", "choice"} and set(rest) == {"summary", "selection"}
     assert waited == [True]
 
 
@@ -81,7 +85,7 @@ def test_an_error_after_the_first_part_is_the_answers_last_line(client, defaults
 
     monkeypatch.setattr(Settled, "completed", refused)
     first, last = _parts(client, _edited(defaults, 2.94))
-    assert set(first) == {"plot"}
+    assert set(first) == {"plot", "choice"}
     assert last == {"error": "the runner-ups cannot be found", "location": {"field": "options"}}
 
 

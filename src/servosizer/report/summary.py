@@ -127,6 +127,22 @@ def binding_record(chosen: Candidate) -> dict[str, Any]:
     return {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
 
 
+def choice_records(sizing: Sizing) -> dict[str, dict[str, Any]]:
+    """Per axis, what its summary record holds of the choice alone (the motor, the axis's figures, the
+    drive train, the binding check), known before the runner-ups and the candidates tried are looked
+    for: the records of :func:`~servosizer.report.rows.choice_rows`."""
+    records = {}
+    for axis, selection in enumerate(sizing.selections):
+        chosen = selection.chosen
+        records[selection.axis] = {
+            "motor": chosen.motor.name if chosen else None,
+            **axis_figures(sizing.dynamics, axis),
+            "drivetrain": drivetrain_record(chosen.drivetrain) if chosen else None,
+            "binding": binding_record(chosen) if chosen else None,
+        }
+    return records
+
+
 def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
     """One axis of the summary: its drive train and figures, every check on every task, what was rejected."""
     selection = sizing.selections[axis]

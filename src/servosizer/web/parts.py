@@ -1,7 +1,8 @@
-"""/api/diagrams in parts, as the page asks for it (``Accept: application/x-ndjson``): the diagrams
-and checks of the settled selection first (what the page draws longest), then the summary and the
-selection table's rows once the candidates tried and the runner-ups are found. Put together they
-are the JSON answer of /api/diagrams (``plot`` with ``selection``, and ``summary``)."""
+"""/api/diagrams in parts, as the page asks for it (``Accept: application/x-ndjson``): the diagrams,
+checks and selection table of the settled choice first (``plot`` and ``choice``: all the page shows),
+then the summary and the selection table's full rows once the candidates tried and the runner-ups
+are found. Put together they are the JSON answer of /api/diagrams (``plot`` with ``selection``, and
+``summary``; ``choice`` is the part of ``selection`` the choice decides)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from servosizer.report.plot_data import diagram_data
-from servosizer.report.rows import selection_rows
+from servosizer.report.rows import choice_rows, selection_rows
+from servosizer.report.summary import choice_records
 from servosizer.runtime import Machine
 from servosizer.runtime.library import kernel_threads
 from servosizer.sizing.selection import Pin, Sizing, SizingOptions
@@ -43,7 +45,7 @@ def diagram_parts(
     kept = memory.sizings.kept(key)
     if kept is not None:
         return Parts(
-            {"plot": diagram_data(kept.sizing, histories=False)},
+            _first(kept.sizing),
             lambda: _summary_and_rows(kept.sizing, kept.machine, documents),
         )
     # the choice only, decided (the candidates that fail it are found with the runner-ups)
@@ -56,7 +58,13 @@ def diagram_parts(
             sized = memory.sizings.keep(key, settled.completed(), machine)
         return _summary_and_rows(sized.sizing, machine, documents)
 
-    return Parts({"plot": diagram_data(settled.sizing, histories=False)}, rest)
+    return Parts(_first(settled.sizing), rest)
+
+
+def _first(sizing: Sizing) -> dict[str, Any]:
+    """The first part: the choice's diagrams and checks, and its rows of the selection table."""
+    rows = choice_rows(choice_records(sizing))
+    return {"plot": diagram_data(sizing, histories=False), "choice": [row.model_dump() for row in rows]}
 
 
 def _summary_and_rows(sizing: Sizing, machine: Machine, documents: service.Documents) -> dict[str, Any]:

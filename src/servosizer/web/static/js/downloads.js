@@ -2,9 +2,11 @@
 import { element, save } from "./dom.js";
 import { showError } from "./errors.js";
 import { options, pins } from "./pins.js";
+import { answered } from "./request.js";
 import { state } from "./state.js";
 
 export async function download(kind) {
+  if (kind === "summary") await answered();
   if (kind === "summary") return save("summary.json", JSON.stringify(state.last.summary, null, 2), "application/json");
   if (kind === "task") return save("task.json", JSON.stringify(state.task, null, 1), "application/json");
   if (kind === "model") return save("model.json", JSON.stringify(state.defaults.model, null, 1), "application/json");

@@ -4,7 +4,7 @@ import { clearErrors, showError } from "./errors.js";
 import { options, pins } from "./pins.js";
 import { cancelIdleSimulation, simulateWhenIdle } from "./simulation.js";
 import { state } from "./state.js";
-import { draw, drawDiagrams, drawMotion } from "./views.js";
+import { draw, drawDiagrams, drawMotion, drawSelection } from "./views.js";
 
 // -- the request ----------------------------------------------------------------------------------
 export function schedule() {
@@ -62,9 +62,11 @@ export function refused(answer) {
 
 // An edit is answered in one step: the sizing of the edited input, the automatic selection of every
 // axis not pinned included, drawn as its parts come (a newer edit is asked for once it is): the
-// diagrams and checks of the settled selection first, drawn while the server looks for the
-// runner-ups, then the selection table. The 3D view's frames depend on the task alone: they are
-// asked for once the answer is drawn and no newer edit waits.
+// diagrams, checks and selection table of the settled choice first (all the page shows, final),
+// then the summary (for the downloads) once the server has found the runner-ups and the candidates
+// tried. An edit's latency is the time to the first part on screen (``state.latencies``), the
+// whole answer's to the summary in (``state.answerLatencies``). The 3D view's frames depend on the
+// task alone: they are asked for once the answer is drawn and no newer edit waits.
 export async function run() {
   state.running = true;
   while (state.pending) {
@@ -72,32 +74,45 @@ export async function run() {
     state.pending = null;
     const started = performance.now();
     setStatus("sizing…", "busy");
-    let diagrams = null;
+    let shown = null;
     const answer = await postParts(body, (part) => {
-      if (part.plot) diagrams = drawDiagrams(part.plot);
+      if (!part.plot) return; // the rest: kept below with the whole answer
+      clearErrors();
+      const diagrams = drawDiagrams(part.plot);
+      drawSelection(part.choice);
+      showComplete(part.choice.every((row) => row.motor !== null));
+      shown = diagrams.then(painted).then(() => performance.now());
     });
     if (!answer) continue;
     if (!answer.ok) {
       refused(answer);
       state.lastBody = null; // nothing sized to simulate
     } else {
-      clearErrors();
       draw(answer.data);
-      await diagrams;
-      await painted();
-      const elapsed = performance.now() - started; // from the edit to the answer on screen
+      const elapsed = (await shown) - started; // from the edit to the choice on screen
       state.latencies.push(elapsed);
+      state.answerLatencies.push(performance.now() - started);
       document.getElementById("timing").textContent = `${elapsed.toFixed(0)} ms`;
       state.lastBody = answer.data.summary.complete ? body : null;
       if (!state.pending) await drawFrames(body); // a newer edit waiting is sized first; its frames follow it
-      const complete = answer.data.summary.complete;
-      setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
+      showComplete(answer.data.summary.complete);
       document.body.dataset.state = "ready";
     }
     finish();
   }
   state.running = false;
+  for (const resolve of state.answerWaiters.splice(0)) resolve();
   if (state.lastBody) simulateWhenIdle(state.lastBody); // the page idle: the simulation view follows
+}
+
+// Resolves once every edit asked for is answered whole (at once if none is pending): what the summary's
+// download waits for, the table on screen coming before the summary it belongs to.
+export function answered() {
+  return state.running ? new Promise((resolve) => state.answerWaiters.push(resolve)) : Promise.resolve();
+}
+
+function showComplete(complete) {
+  setStatus(complete ? "every axis has a drive train" : "some axis has no passing drive train", complete ? "" : "error");
 }
 
 // The 3D view's frames of the body's task, drawn when they come (after the diagrams).

@@ -3,9 +3,9 @@ import { element } from "./dom.js";
 import { state } from "./state.js";
 
 // -- drawing --------------------------------------------------------------------------------------
-// An answer's diagrams and checks (drawDiagrams: its first part), then the rest (draw). The 3D view's
-// pose follows once the new task's frames come (request.drawFrames); the diagrams' marker of the
-// slider's instant is drawn with them.
+// An answer's diagrams and checks (drawDiagrams) and its selection table (drawSelection): its first
+// part; then the whole answer is kept (draw). The 3D view's pose follows once the new task's frames
+// come (request.drawFrames); the diagrams' marker of the slider's instant is drawn with them.
 export function drawDiagrams(plot) {
   state.shownPlot = plot; // the diagrams on screen (the slider's marker is drawn on them)
   const drawn = drawPlots(plot);
@@ -16,7 +16,6 @@ export function drawDiagrams(plot) {
 export function draw(data) {
   window.lastSummary = data.summary;
   state.last = data;
-  drawSelection(data.plot.selection);
 }
 
 // -- the manipulator in 3D, with a time slider that moves a marker on every diagram -----------------
@@ -59,7 +58,8 @@ function shownInstant(plot) {
   return instant && plot.tasks[instant.k] ? instant : null;
 }
 
-// The rows are the server's (report.rows.selection_rows), as the command line and report.html print them.
+// The rows are the server's (report.rows.choice_rows: the columns of selection_rows that the choice
+// decides), as the command line and report.html print them.
 export function drawSelection(rows) {
   const table = element("table", { id: "selection-table" });
   const head = element("tr");
