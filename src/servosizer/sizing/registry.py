@@ -68,9 +68,10 @@ class CheckContext(WithElectricalParts):
     @cached_property
     def result_key(self) -> tuple:
         """What a check's result on this context depends on besides the response and the check: the
-        motor's and the completing parts' figures and the options (a result kept is found by it)."""
+        completing parts' figures and the options (a result kept is found by it with the motor's, for a
+        check that reads the motor)."""
         parts = tuple((family, None if part is None else part.digest) for family, part in sorted(self.parts.items()))
-        return (self.motor.digest, parts, self.inertia_ratio_max, self.losses, self.catalog_has_amplifiers)
+        return (parts, self.inertia_ratio_max, self.losses, self.catalog_has_amplifiers)
 
     @cached_property
     def figures(self) -> dict[str, Any]:
@@ -120,10 +121,11 @@ class Check:
 
 
 def kept_result(check: Check, context: CheckContext) -> CheckResult:
-    """``check`` on ``context``, made once per response and :attr:`CheckContext.result_key`: kept with the
-    response (a task left unedited brings its candidates' results to the next sizing)."""
+    """``check`` on ``context``, made once per response, :attr:`CheckContext.result_key` and motor (once
+    for every motor, a motor-free check): kept with the response (a task left unedited brings its
+    candidates' results to the next sizing)."""
     kept = context.response.__dict__.setdefault("_results", {})
-    key = (check.name, context.result_key)
+    key = (check.name, None if check.motor_free else context.motor.digest, context.result_key)
     result = kept.get(key)
     if result is None:
         result = kept[key] = check.run(context)

@@ -152,7 +152,8 @@ class Screens:
 
 class FreeVerdicts:
     """Per transmission and task, whether one of the motor-free ``checks`` fails: decided once per
-    response, on the context of the first motor asked about (any motor gives the same result)."""
+    response, on the context of the first motor asked about (any motor gives the same result, kept
+    with the response for every motor: :func:`~.registry.kept_result`)."""
 
     def __init__(self, checks: tuple[Check, ...]) -> None:
         self.checks = checks
