@@ -10,6 +10,7 @@ import threading
 import numpy as np
 import pytest
 
+from servosizer.motion import task_motion
 from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError, parse_tasks
 from servosizer.motion.task_motion import task_motions
@@ -122,10 +123,14 @@ def test_a_task_sampled_again_gets_its_responses_back_whole_and_an_edited_one_do
         assert np.array_equal(a.torque_nm[1], b.torque_nm[1]) and np.array_equal(a.load_inertia[0], b.load_inertia[0])
 
 
-def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(documents):
+def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(documents, monkeypatch):
+    """Nor are the moves of an edited task that start from the pose they started from before."""
     machine = service.machine_for(documents.model, documents.sources.model)
     cache = SampledTasks()
     first = service.sampled_tasks(machine, documents, cache)
+    executed: list[object] = []
+    execute = task_motion._execute
+    monkeypatch.setattr(task_motion, "_execute", lambda *args: executed.append(args[1]) or execute(*args))
     assert [a is b for a, b in zip(first, service.sampled_tasks(machine, documents, cache), strict=True)] == [
         True,
         True,
@@ -135,6 +140,7 @@ def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(
     edited = service.Documents(documents.model, task, documents.catalog, documents.sources)
     again = service.sampled_tasks(machine, edited, cache)
     assert again[0] is not first[0] and again[1] is first[1]  # only the edited task sampled again
+    assert len(executed) == 1 and executed[0].acceleration_m_s2 == 3.5  # of its four moves, the edited one
     plain = service.sampled_tasks(machine, edited)
     for kept, fresh in zip(again, plain, strict=True):
         assert all(np.array_equal(getattr(kept, f), getattr(fresh, f)) for f in ("t", "q", "qd", "qdd", "payload_kg"))

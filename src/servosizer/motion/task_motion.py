@@ -20,7 +20,8 @@ from .sampled import check_junction
 from .task_file import DEG, Actuator, Dwell, Joint, Linear, Sampled, Start, TaskError, TaskFile, TaskSpec
 
 if TYPE_CHECKING:
-    from .task_cache import SampledTasks
+    from ..runtime.checks import RangeLimitError
+    from .task_cache import ExecutedMoves, SampledTasks
 
 
 @dataclass(frozen=True)
@@ -99,7 +100,8 @@ def task_motions(
             out.append(build_task(machine, spec, where, budget))
             continue
         key = (machine.identity, where, spec.model_dump_json())
-        task, kept = cache.get(key, lambda spec=spec, where=where: build_task(machine, spec, where, budget))
+        build = lambda spec=spec, where=where: build_task(machine, spec, where, budget, cache.moves)  # noqa: E731
+        task, kept = cache.get(key, build)
         if kept:
             budget.take_rows(task.t.size, where)
         out.append(task)
@@ -132,8 +134,15 @@ def check_sampling(
     return None
 
 
-def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudget | None = None) -> TaskMotion:
-    """Sample one task: moves in order, each from the previous end, payload per move."""
+def build_task(
+    machine: Machine,
+    spec: TaskSpec,
+    where: str,
+    budget: SampleBudget | None = None,
+    moves: ExecutedMoves | None = None,
+) -> TaskMotion:
+    """Sample one task: moves in order, each from the previous end, payload per move (``moves``: moves
+    executed before, taken where the same move starts from the same pose)."""
     budget = budget or SampleBudget()
     default_payload = machine.model.spec.payload.mass_kg if spec.payload_kg is None else spec.payload_kg
     q = _start_q(machine, spec.start, f"{where}: start")
@@ -160,14 +169,16 @@ def build_task(machine: Machine, spec: TaskSpec, where: str, budget: SampleBudge
             if warning is not None:
                 warnings.append(warning)
         try:
-            motion = _execute(machine, planned, duration_s, q, spec.rate_hz, not spec.allow_range_violations)
+            motion, violations = _executed(
+                machine, planned, duration_s, q, spec.rate_hz, not spec.allow_range_violations, moves
+            )
         except KinematicsError as error:
             local = planned.t if isinstance(planned, ActuatorMotion) else sample_times(duration_s, spec.rate_hz)
             time = clock + float(local[min(error.sample, local.size - 1)])
             raise TaskError(f"{context}, at t = {time:.3f} s: {error}", row=error.sample, **where_move) from None
         except InputError as error:
             raise TaskError(f"{context}: {error}", **where_move) from None
-        for violation in machine.range_violations(motion.q):
+        for violation in violations:
             warnings.append(f"{label} leaves a range at t = {clock + motion.t[violation.sample]:.3f} s: {violation}")
         if pieces:
             _meet(pieces[-1], motion, f"{context}, at t = {clock:.3f} s", where_move)
@@ -302,6 +313,28 @@ def _plan(machine: Machine, move: Linear | Joint | Actuator | Dwell | Sampled, q
         tuple(q), tuple(target), tuple(speeds), tuple(accelerations), space="actuator", jerk_limits=jerks
     )
     return ptp, ptp.profile.duration
+
+
+def _executed(
+    machine: Machine,
+    planned: LinearMove | PointToPointMove | ActuatorMotion | None,
+    duration_s: float,
+    q: np.ndarray,
+    rate_hz: float,
+    check_ranges: bool,
+    moves: ExecutedMoves | None,
+) -> tuple[ActuatorMotion, list[RangeLimitError]]:
+    """The move executed from ``q`` and the ranges it leaves (taken from ``moves`` where it was executed
+    from the same pose before; a sampled move, which reads a file, always again)."""
+
+    def execute() -> tuple[ActuatorMotion, list[RangeLimitError]]:
+        motion = _execute(machine, planned, duration_s, q, rate_hz, check_ranges)
+        return motion, machine.range_violations(motion.q)
+
+    if moves is None or isinstance(planned, ActuatorMotion):
+        return execute()
+    key = (machine.identity, planned, duration_s, q.tobytes(), rate_hz, check_ranges)
+    return moves.get(key, execute)[0]
 
 
 def _execute(
