@@ -184,8 +184,17 @@ def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_sum
 
 @pytest.mark.slow
 def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path):
+    """The checks and the selection table after an edit are the command line's, and so is the summary
+    downloaded at once (the download waits for the edit's whole answer)."""
     context, page, errors = _open(browser, server)
-    _edit(page, "task.0.move.0.acceleration_m_s2", "3.0")
+    before = int(page.evaluate("document.body.dataset.updates"))
+    field = page.locator('input[data-path="task.0.move.0.acceleration_m_s2"]')
+    field.fill("3.0")
+    field.dispatch_event("change")
+    with page.expect_download() as download:
+        page.locator('[data-download="summary"]').click()
+    downloaded = json.loads(download.value.path().read_text())
+    page.wait_for_function(f"Number(document.body.dataset.updates) > {before}", timeout=60_000)
     edited = tmp_path / "edited.toml"
     edited.write_text(TASK_TOML.replace("acceleration_m_s2 = 4.0", "acceleration_m_s2 = 3.0", 1))
     out = tmp_path / "report"
@@ -197,6 +206,14 @@ def test_an_edit_moves_a_check_to_the_value_size_gives(browser, server, tmp_path
             (checks["rms_torque"]["utilisation"] for checks in summary["axes"][axis]["checks"].values()),
         )
         assert _utilisation(page, axis, "rms_torque") == pytest.approx(worst, rel=1e-9)
+    for axis, record in summary["axes"].items():
+        mine = downloaded["axes"][axis]
+        assert (mine["motor"], mine["runner_up"], mine["rejected_smaller"]) == (
+            record["motor"],
+            record["runner_up"],
+            record["rejected_smaller"],
+        )
+        assert mine["rms_torque_nm"] == pytest.approx(record["rms_torque_nm"], rel=1e-12)
     # the selection table, drawn from the answer's first part, is the command line's selection
     for row in selection_rows(summary):
         cells = page.locator(f'#selection-table tr[data-axis="{row.axis}"] td').all_inner_texts()
