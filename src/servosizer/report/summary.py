@@ -127,36 +127,32 @@ def binding_record(chosen: Candidate) -> dict[str, Any]:
     return {"check": binding.check, "task": task, "utilisation": _finite(binding.utilisation)}
 
 
+def choice_record(sizing: Sizing, axis: int) -> dict[str, Any]:
+    """What one axis's summary record holds of the choice alone (the motor, the axis's figures, the
+    drive train, the binding check), known before the runner-up and the candidates tried are looked
+    for: the record :func:`~servosizer.report.rows.choice_rows` reads."""
+    chosen = sizing.selections[axis].chosen
+    return {
+        "motor": chosen.motor.name if chosen else None,
+        **axis_figures(sizing.dynamics, axis),
+        "drivetrain": drivetrain_record(chosen.drivetrain) if chosen else None,
+        "binding": binding_record(chosen) if chosen else None,
+    }
+
+
 def choice_records(sizing: Sizing) -> dict[str, dict[str, Any]]:
-    """Per axis, what its summary record holds of the choice alone (the motor, the axis's figures, the
-    drive train, the binding check), known before the runner-ups and the candidates tried are looked
-    for: the records of :func:`~servosizer.report.rows.choice_rows`."""
-    records = {}
-    for axis, selection in enumerate(sizing.selections):
-        chosen = selection.chosen
-        records[selection.axis] = {
-            "motor": chosen.motor.name if chosen else None,
-            **axis_figures(sizing.dynamics, axis),
-            "drivetrain": drivetrain_record(chosen.drivetrain) if chosen else None,
-            "binding": binding_record(chosen) if chosen else None,
-        }
-    return records
+    """Every axis's :func:`choice_record`, by axis name."""
+    return {selection.axis: choice_record(sizing, axis) for axis, selection in enumerate(sizing.selections)}
 
 
 def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
     """One axis of the summary: its drive train and figures, every check on every task, what was rejected."""
     selection = sizing.selections[axis]
     chosen, runner_up = selection.chosen, selection.runner_up
-    record: dict[str, Any] = {
-        "motor": chosen.motor.name if chosen else None,
-        "runner_up": runner_up.motor.name if runner_up else None,
-        **axis_figures(sizing.dynamics, axis),
-    }
+    record: dict[str, Any] = {**choice_record(sizing, axis), "runner_up": runner_up.motor.name if runner_up else None}
     if chosen is not None:
         record["rotor_inertia_kg_m2"] = chosen.motor.rotor_inertia_kg_m2
         record["rated_power_w"] = chosen.motor.rated_power_w
-        record["drivetrain"] = drivetrain_record(chosen.drivetrain)
-        record["binding"] = binding_record(chosen)
         worst = worst_checks(chosen)
         record["margins"] = {
             check: _finite(worst[check][1].margin) if worst[check][1].checked else None for check in CHECKS
@@ -168,9 +164,7 @@ def axis_record(sizing: Sizing, axis: int) -> dict[str, Any]:
         }
     else:
         largest = selection.candidates[-1]
-        record["drivetrain"] = None
         record["rated_power_w"] = None
-        record["binding"] = None
         record["margins"] = None
         record["checks"] = None
         record["no_motor_passes"] = [
