@@ -10,6 +10,7 @@ import threading
 import numpy as np
 import pytest
 
+from servosizer.io.recent import Recent
 from servosizer.motion import task_motion
 from servosizer.motion.task_cache import SampledTasks
 from servosizer.motion.task_file import TaskError, parse_tasks
@@ -121,6 +122,21 @@ def test_a_task_sampled_again_gets_its_responses_back_whole_and_an_edited_one_do
     plain = axis_responses(machine, edited, drive, requests, friction)  # no cache: the same figures
     for a, b in zip(fresh, plain, strict=True):
         assert np.array_equal(a.torque_nm[1], b.torque_nm[1]) and np.array_equal(a.load_inertia[0], b.load_inertia[0])
+
+
+def test_recent_values_drop_the_least_recently_used_beyond_their_count_and_weight():
+    """What the server keeps by count and, for the moves it executed, by their samples' bytes."""
+    recent = Recent(3, weigh=len, max_weight=10)
+    for key in "abc":
+        recent.keep(key, key * 3)  # 9 together
+    assert recent.kept("a") == "aaa"  # now the most recently used
+    recent.keep("d", "dd")  # 11 together: b, the least recently used, is dropped
+    assert [recent.kept(key) for key in "bacd"] == [None, "aaa", "ccc", "dd"]
+    recent.keep("e", "e")  # four values: the least recently used (a) dropped by count
+    assert [recent.kept(key) for key in "acde"] == [None, "ccc", "dd", "e"]
+    recent.keep("f", "f" * 11)  # heavier than the bound alone: nothing is kept
+    assert all(recent.kept(key) is None for key in "cdef")
+    assert recent.get("g", lambda: "gg") == ("gg", False) and recent.get("g", lambda: "x") == ("gg", True)
 
 
 def test_a_task_left_unedited_is_not_sampled_again_and_still_counts_its_samples(documents, monkeypatch):

@@ -151,6 +151,8 @@ def _utilisation(page, axis: str, check: str) -> float:
 def test_page_loads_without_errors_and_draws_every_axis(browser, server, cli_summary, tmp_path):
     context, page, errors = _open(browser, server)
     assert page.evaluate("document.body.dataset.state") == "ready"
+    # the page fits its 1400-pixel window (the wide checks table scrolls in its own box)
+    assert page.evaluate("document.documentElement.scrollWidth <= document.documentElement.clientWidth")
     # the six torque-speed diagrams: the subplots of one Plotly figure, one per axis with its motor
     layout = page.evaluate("document.getElementById('torque-speed').layout")
     assert all(f"xaxis{k}" in layout for k in ("", "2", "3", "4", "5", "6"))

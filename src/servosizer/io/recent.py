@@ -11,12 +11,15 @@ V = TypeVar("V")
 
 
 class Recent(Generic[V]):
-    """The values of the last ``size`` keys asked for, the least recently used dropped; safe to share
+    """The values of the last ``size`` keys asked for, the least recently used dropped (and, with
+    ``weigh``, beyond ``max_weight`` of the values' weights together, e.g. their bytes); safe to share
     between threads (a value is computed outside the lock: two threads may compute one twice)."""
 
-    def __init__(self, size: int) -> None:
-        self.size = size
+    def __init__(self, size: int, weigh: Callable[[V], int] | None = None, max_weight: int = 0) -> None:
+        self.size, self._weigh, self.max_weight = size, weigh, max_weight
         self._entries: OrderedDict[Hashable, V] = OrderedDict()
+        self._weights: dict[Hashable, int] = {}
+        self._weight = 0
         self._lock = threading.Lock()
 
     def kept(self, key: Hashable) -> V | None:
@@ -28,12 +31,17 @@ class Recent(Generic[V]):
             return self._entries[key]
 
     def keep(self, key: Hashable, value: V) -> None:
-        """Keep ``value`` by ``key``, the least recently used dropped beyond ``size``."""
+        """Keep ``value`` by ``key``, the least recently used dropped beyond ``size`` (or ``max_weight``)."""
+        weight = 0 if self._weigh is None else self._weigh(value)
         with self._lock:
-            self._entries[key] = value
+            self._weight += weight - self._weights.pop(key, 0)
+            self._entries[key], self._weights[key] = value, weight
             self._entries.move_to_end(key)
-            while len(self._entries) > self.size:
-                self._entries.popitem(last=False)
+            while len(self._entries) > self.size or (self._weigh is not None and self._weight > self.max_weight):
+                dropped, _ = self._entries.popitem(last=False)
+                self._weight -= self._weights.pop(dropped)
+                if not self._entries:
+                    break
 
     def get(self, key: Hashable, compute: Callable[[], V]) -> tuple[V, bool]:
         """The value kept by ``key``, or ``compute()`` kept; and whether it was kept already."""

@@ -12,10 +12,11 @@ from .task_motion import TaskMotion
 
 class ExecutedMoves(Recent[tuple[ActuatorMotion, list[RangeLimitError]]]):
     """The last ``size`` moves executed (their samples from the move's start, and the ranges they
-    leave), by (machine, planned move, duration, start pose, rate, whether ranges are checked)."""
+    leave), by (machine, planned move, duration, start pose, rate, whether ranges are checked), at
+    most ``max_bytes`` of samples together."""
 
-    def __init__(self, size: int = 256) -> None:
-        super().__init__(size)
+    def __init__(self, size: int = 256, max_bytes: int = 32 * 2**20) -> None:
+        super().__init__(size, _sample_bytes, max_bytes)
 
 
 class SampledTasks(Recent[TaskMotion]):
@@ -25,3 +26,8 @@ class SampledTasks(Recent[TaskMotion]):
     def __init__(self, size: int = 32) -> None:
         super().__init__(size)
         self.moves = ExecutedMoves()
+
+
+def _sample_bytes(executed: tuple[ActuatorMotion, list[RangeLimitError]]) -> int:
+    motion = executed[0]
+    return motion.t.nbytes + motion.q.nbytes + motion.qd.nbytes + motion.qdd.nbytes
