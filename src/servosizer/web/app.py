@@ -97,7 +97,7 @@ def _documented(what: str) -> dict[str, Any]:
             "application/json": {"schema": {"type": "object", "required": ["summary", "plot"]}},
             PARTS: {
                 "schema": {"type": "string"},
-                "example": '{"plot": {...}}\n{"summary": {...}, "selection": [...]}\n',
+                "example": '{"plot": {...}, "choice": [...]}\n{"summary": {...}, "selection": [...]}\n',
             },
         }
     error = {"application/json": {"schema": _schema_ref("ErrorAnswer")}}

@@ -6,8 +6,10 @@ import { answered } from "./request.js";
 import { state } from "./state.js";
 
 export async function download(kind) {
-  if (kind === "summary") await answered();
-  if (kind === "summary") return save("summary.json", JSON.stringify(state.last.summary, null, 2), "application/json");
+  if (kind === "summary") {
+    await answered(); // the summary of the table on screen, whose first part came before it
+    return save("summary.json", JSON.stringify(state.last.summary, null, 2), "application/json");
+  }
   if (kind === "task") return save("task.json", JSON.stringify(state.task, null, 1), "application/json");
   if (kind === "model") return save("model.json", JSON.stringify(state.defaults.model, null, 1), "application/json");
   if (kind === "catalog") return save("catalog.json", JSON.stringify(state.defaults.catalog, null, 1), "application/json");
