@@ -22,7 +22,7 @@ from .parts import Motor, Part
 from .registry import Check, CheckContext, kept_result
 from .response import AxisResponse
 from .response_cache import ResponseCache, TaskSamples
-from .screening import BatchedScreen, FreeVerdicts, Screens
+from .screening import BatchedScreen, Screens
 from .transmission import Transmission
 from .transmission_responses import TransmissionResponses
 
@@ -77,7 +77,7 @@ class Evaluator:
             tuple(c for c in ranked if not _motor_own(c)),
             tuple(c for c in ranked if _motor_own(c)),
         )
-        self._free = FreeVerdicts(tuple(check for check in mechanical if check.motor_free))
+        self._free = tuple(check for check in mechanical if check.motor_free)
         self._masks = BatchedMasks(
             lambda transmission, task: self._batched_passing(self.responses_of.response_on(transmission, task)),
             self.responses_of.at_hand,
@@ -112,11 +112,12 @@ class Evaluator:
         return free_fails() if index is None else self._masks.rejects_at_hand(transmission, index, free_fails)
 
     def _free_fails(self, motor: Motor, transmission: Transmission, task: int) -> bool:
-        """Whether a motor-free check fails on task ``task`` with ``transmission`` (:class:`FreeVerdicts`)."""
-        if not self._free.checks:
+        """Whether a motor-free check fails on task ``task`` with ``transmission``: its result made once per
+        response, on the first motor's context (any motor gives the same; :func:`~.registry.kept_result`)."""
+        if not self._free:
             return False
-        response = self.responses_of.response_on(transmission, task)
-        return self._free.fails(transmission, task, response, lambda: self._context(motor, transmission, response))
+        context = self._context(motor, transmission, self.responses_of.response_on(transmission, task))
+        return any(not kept_result(check, context).passed for check in self._free)
 
     def screened(self, motor: Motor, transmission: Transmission) -> Candidate | None:
         """The candidate :meth:`candidate` gives if the batched checks on the tasks at hand reject it

@@ -20,7 +20,7 @@ import numpy as np
 from .drivetrain import Candidate, Drivetrain, ScreenedChecks
 from .motor_batch import CheckBatch
 from .parts import Motor
-from .registry import Check, CheckContext, kept_result
+from .registry import Check
 from .transmission import Transmission
 
 
@@ -148,24 +148,3 @@ class Screens:
         screen = BatchedScreen(self.groups, self.tasks, at_hand, fetch)
         self._kept[key] = (transmission, screen)
         return screen
-
-
-class FreeVerdicts:
-    """Per transmission and task, whether one of the motor-free ``checks`` fails: decided once per
-    response, on the context of the first motor asked about (any motor gives the same result, kept
-    with the response for every motor: :func:`~.registry.kept_result`)."""
-
-    def __init__(self, checks: tuple[Check, ...]) -> None:
-        self.checks = checks
-        self._kept: dict[tuple[int, str, int], tuple[object, bool]] = {}
-
-    def fails(
-        self, transmission: Transmission, task: int, response: object, context: Callable[[], CheckContext]
-    ) -> bool:
-        """The verdict on ``response`` (task ``task``'s with ``transmission``); ``context``: a motor's on it."""
-        key = (transmission.axis, transmission.name, task)
-        kept = self._kept.get(key)
-        if kept is None or kept[0] is not response:
-            made = context()
-            kept = self._kept[key] = (response, any(not kept_result(check, made).passed for check in self.checks))
-        return kept[1]
