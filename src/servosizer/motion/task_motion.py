@@ -6,6 +6,7 @@ Errors name the file, the task, the move and the time at which it fails.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -100,8 +101,7 @@ def task_motions(
             out.append(build_task(machine, spec, where, budget))
             continue
         key = (machine.identity, where, spec.model_dump_json())
-        build = lambda spec=spec, where=where: build_task(machine, spec, where, budget, cache.moves)  # noqa: E731
-        task, kept = cache.get(key, build)
+        task, kept = cache.get(key, partial(build_task, machine, spec, where, budget, cache.moves))
         if kept:
             budget.take_rows(task.t.size, where)
         out.append(task)
