@@ -382,12 +382,25 @@ def test_edits_typed_in_a_burst_end_on_the_last_ones_answer_and_frames(browser, 
     context, page, errors = _open(browser, server)
     asked: list[str] = []
     page.on("request", lambda request: asked.append(request.url.rsplit("/", 1)[-1]) if "/api/" in request.url else None)
+    held: list = []  # the first edit's request, held until the burst is typed: a burst however quick the server
+
+    def hold_first(route) -> None:
+        if held:
+            route.continue_()
+        else:
+            held.append(route)
+
+    page.route("**/api/diagrams", hold_first)
     before = int(page.evaluate("document.body.dataset.updates"))
     first_end = page.evaluate("window.workbench.frames[0].t_s.at(-1)")
     field = page.locator('input[data-path="task.0.move.0.acceleration_m_s2"]')
     for value in ("2.0", "2.5", "3.0", "3.5"):
         field.fill(value)
         field.dispatch_event("change")
+    while not held:
+        page.wait_for_timeout(10)
+    assert page.evaluate("window.workbench.pending.task.task[0].move[0].acceleration_m_s2") == 3.5
+    held[0].continue_()
     page.wait_for_function(
         f"Number(document.body.dataset.updates) > {before} && !window.workbench.running "
         "&& document.body.dataset.state === 'ready'",
@@ -402,7 +415,9 @@ def test_edits_typed_in_a_burst_end_on_the_last_ones_answer_and_frames(browser, 
         plot_end = page.evaluate(f"window.workbench.last.plot.tasks[{k}].t_s.at(-1)")
         assert frame_end == pytest.approx(plot_end, abs=1e-5)  # the diagrams' times to six digits
     assert abs(page.evaluate("window.workbench.frames[0].t_s.at(-1)") - first_end) > 1e-3  # the edited task's
-    assert asked.count("frames") < asked.count("diagrams")  # none for the edits overtaken
+    # the first edit and the newest sized, the two between overtaken; frames for the newest alone
+    assert asked.count("diagrams") == 2, asked
+    assert asked.count("frames") == 1, asked
     assert not errors, errors
     context.close()
 
