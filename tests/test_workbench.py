@@ -397,8 +397,11 @@ def test_edits_typed_in_a_burst_end_on_the_last_ones_answer_and_frames(browser, 
     for value in ("2.0", "2.5", "3.0", "3.5"):
         field.fill(value)
         field.dispatch_event("change")
-    while not held:
+    for _ in range(6000):  # at most a minute: the page must ask for the first edit
+        if held:
+            break
         page.wait_for_timeout(10)
+    assert held, f"the first edit was not asked for: {asked}"
     assert page.evaluate("window.workbench.pending.task.task[0].move[0].acceleration_m_s2") == 3.5
     held[0].continue_()
     page.wait_for_function(

@@ -37,11 +37,9 @@ class Recent(Generic[V]):
             self._weight += weight - self._weights.pop(key, 0)
             self._entries[key], self._weights[key] = value, weight
             self._entries.move_to_end(key)
-            while len(self._entries) > self.size or (self._weigh is not None and self._weight > self.max_weight):
+            while len(self._entries) > self.size or self._weight > self.max_weight:  # unweighed: 0 > 0
                 dropped, _ = self._entries.popitem(last=False)
                 self._weight -= self._weights.pop(dropped)
-                if not self._entries:
-                    break
 
     def get(self, key: Hashable, compute: Callable[[], V]) -> tuple[V, bool]:
         """The value kept by ``key``, or ``compute()`` kept; and whether it was kept already."""
